@@ -118,7 +118,7 @@ double select_modes(const PencilEigenpairs& pe, const LinearSystem& s, const Mod
   std::sort(structural.begin(), structural.end(), by_frequency);
   // An overdamped mode (real eigenvalue) has no whirl orbit to label.
   for (Mode& m : structural)
-    if (m.frequency_hz > 0.0) m.label = label_mode(m.shape, s);
+    if (m.frequency_hz > 0.0) m.label = label_mode(m.shape, m.eigenvalue, s);
   std::sort(penalty.begin(), penalty.end(), by_frequency);
   result.modes = std::move(structural);
   result.penalty_modes = std::move(penalty);

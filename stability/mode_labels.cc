@@ -28,7 +28,8 @@ const char* to_string(ModeLabel label) {
   return "none";
 }
 
-ModeEnergy mode_energy(const Eigen::VectorXcd& shape, const LinearSystem& system) {
+ModeEnergy mode_energy(const Eigen::VectorXcd& shape, std::complex<double> eigenvalue,
+                       const LinearSystem& system) {
   const auto n = system.mass.rows();
   if (shape.size() != n)
     throw std::invalid_argument("mode_energy: shape has " + std::to_string(shape.size()) +
@@ -51,6 +52,7 @@ ModeEnergy mode_energy(const Eigen::VectorXcd& shape, const LinearSystem& system
     const double strain = quadratic_form(q, system.strain_stiffness, q);
     const double other = std::abs(quadratic_form(q, system.stiffness, q) - strain);
     if (strain + other > 0.0) e.strain = strain / (strain + other);
+    if (strain > 0.0) e.kinetic_to_strain = std::norm(eigenvalue) * kinetic / strain;
   }
   if (system.journal_pairs.size() >= 2) {
     const auto& [ya, za] = system.journal_pairs.front();
@@ -62,11 +64,12 @@ ModeEnergy mode_energy(const Eigen::VectorXcd& shape, const LinearSystem& system
   return e;
 }
 
-ModeLabel label_mode(const Eigen::VectorXcd& shape, const LinearSystem& system,
-                     const LabelOptions& options) {
-  const ModeEnergy e = mode_energy(shape, system);
+ModeLabel label_mode(const Eigen::VectorXcd& shape, std::complex<double> eigenvalue,
+                     const LinearSystem& system, const LabelOptions& options) {
+  const ModeEnergy e = mode_energy(shape, eigenvalue, system);
   if (e.ring_kinetic > options.majority) return ModeLabel::kRingWhirl;
-  if (e.strain > options.majority) return ModeLabel::kBending;
+  if (e.strain > options.majority && e.kinetic_to_strain > options.kinetic_to_strain)
+    return ModeLabel::kBending;
   if (e.journal_phase >= options.phase_cosine) return ModeLabel::kCylindrical;
   if (e.journal_phase <= -options.phase_cosine) return ModeLabel::kConical;
   return ModeLabel::kNone;

@@ -29,11 +29,16 @@ ModelState EquilibriumLinearizer::equilibrium(double speed_hz) {
     guess.ring_speed *= omega / last_->shaft_speed;
     try {
       const EquilibriumResult eq = solve_equilibrium(model_, omega, workspace_, options_.equilibrium, &guess);
-      if (eq.converged) return *(last_ = eq.state);
+      if (eq.converged) {
+        ++starts_.warm;
+        return *(last_ = eq.state);
+      }
     } catch (const std::runtime_error&) {
       // A film failure on the way from the warm start: the start from rest below decides.
     }
+    ++starts_.fallbacks;
   }
+  ++starts_.from_rest;
   last_ = equilibrium_state(model_, speed_hz, workspace_, options_.equilibrium);
   return *last_;
 }

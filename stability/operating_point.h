@@ -47,17 +47,26 @@ LinearSystem linearize_at_equilibrium(const Model& model, double speed_hz,
 // The result equals that from rest within the equilibrium tolerance.
 class EquilibriumLinearizer {
  public:
+  // How its equilibria started so far (for tests and diagnostics; in no output).
+  struct Starts {
+    int warm = 0;       // converged from the previous equilibrium
+    int from_rest = 0;  // solved from the rest state: the first, and each fallback
+    int fallbacks = 0;  // warm starts that failed (then solved from rest)
+  };
+
   explicit EquilibriumLinearizer(const Model& model, const OperatingPointOptions& options = {});
   // Throws as equilibrium_state().
   ModelState equilibrium(double speed_hz);
   LinearSystem operator()(double speed_hz);
   ModelWorkspace& workspace() { return workspace_; }
+  const Starts& starts() const { return starts_; }
 
  private:
   const Model& model_;
   OperatingPointOptions options_;
   ModelWorkspace workspace_;
   std::optional<ModelState> last_;
+  Starts starts_;
 };
 
 }  // namespace whirl

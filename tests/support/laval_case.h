@@ -47,7 +47,7 @@ struct LavalCase {
   std::string left_bearing = laval_film_bearing();   // at journal_left
   std::string right_bearing = laval_film_bearing();  // at journal_right
   bool unbalance = true;  // 10e-6 kg m at the disk; false: free vibration only
-  std::string runup;      // keys of the [runup] table
+  std::string runup;      // keys of the [runup] table; empty: no [runup] table
 };
 
 // Nodes: 0 journal_left, 1 disk, 2 journal_right. overrides as for read_case_string().
@@ -82,10 +82,9 @@ at = "journal_left"
 {}[[bearings]]
 name = "right"
 at = "journal_right"
-{}[runup]
-{})",
+{}{})",
                                        c.name, c.unbalance ? kUnbalance : "", c.left_bearing,
-                                       c.right_bearing, c.runup);
+                                       c.right_bearing, c.runup.empty() ? "" : "[runup]\n" + c.runup);
   return read_case_string(text, c.name + ".toml", overrides);
 }
 

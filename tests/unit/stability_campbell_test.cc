@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "support/dense_system.h"
+
 namespace whirl {
 namespace {
 
@@ -35,13 +37,7 @@ LinearSystem pair_of_rotors(double speed_hz, double q_peak) {
   k(1, 0) = -0.01 * omega;
   k(2, 3) = q * omega;
   k(3, 2) = -q * omega;
-  LinearSystem s;
-  s.speed_hz = speed_hz;
-  s.mass = m.sparseView();
-  s.damping = c.sparseView();
-  s.stiffness = k.sparseView();
-  s.lateral_pairs = {{0, 1}, {2, 3}};
-  return s;
+  return test::dense_system(m, c, k, {{0, 1}, {2, 3}}, speed_hz);
 }
 
 std::vector<double> grid(double from, double to, int count) {

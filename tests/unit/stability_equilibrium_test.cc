@@ -1,15 +1,21 @@
 // Unit tests of solve_equilibrium (stability/equilibrium.h), linearize_at_equilibrium and the
 // warm-started EquilibriumLinearizer (stability/operating_point.h): a linear bearing (exact
 // solution K q = F_g), a short bearing against the closed-form load relation and attitude
-// angle, warm start against start from rest, and the failure message.
+// angle, warm start against start from rest (and that warm starts succeed, over the shipped
+// Laval case's Campbell sweep too), and the failure message.
 #include "stability/equilibrium.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <numbers>
+#include <vector>
 
+#include "io/case_reader.h"
+#include "stability/campbell.h"
 #include "stability/modal_solver.h"
 #include "stability/operating_point.h"
 
@@ -100,6 +106,56 @@ TEST(Equilibrium, WarmStartedLinearizerEqualsStartFromRest) {
     EXPECT_TRUE(Eigen::MatrixXd(w.stiffness).isApprox(Eigen::MatrixXd(a.stiffness), 1e-8));
     EXPECT_TRUE(Eigen::MatrixXd(w.damping).isApprox(Eigen::MatrixXd(a.damping), 1e-8));
   }
+  // ... and it must have come from the warm path: from rest only at the first speed.
+  EXPECT_EQ(warm.starts().warm, 4);
+  EXPECT_EQ(warm.starts().from_rest, 1);
+  EXPECT_EQ(warm.starts().fallbacks, 0);
+}
+
+TEST(Equilibrium, WarmStartsSucceedOverTheLavalSweep) {
+  // The shipped Laval case (Reynolds films 48 x 12, smooth cavitation) over its [campbell]
+  // speeds, 50-2000 Hz in 100 steps, swept by run_campbell on two threads with one
+  // EquilibriumLinearizer per worker and per refined crossing, as `whirl campbell` does
+  // (src/cli/linearizer.cc). Neighbouring speeds differ by <= 40 % here and the equilibrium
+  // moves smoothly with speed, so every call but each linearizer's first must converge from
+  // the previous equilibrium; a fallback to rest would mean the warm path is broken.
+  const Model model = build_model(read_case(WHIRL_SOURCE_DIR "/cases/laval_circular.toml"));
+  std::mutex mutex;
+  std::vector<std::shared_ptr<EquilibriumLinearizer>> linearizers;
+  int calls = 0;
+  const LinearizerFactory factory = [&]() -> Linearizer {
+    auto l = std::make_shared<EquilibriumLinearizer>(model);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      linearizers.push_back(l);
+    }
+    return [&, l](double speed_hz) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++calls;
+      }
+      return (*l)(speed_hz);
+    };
+  };
+  CampbellOptions o;
+  o.speeds_hz = model.spec.campbell.speeds_hz;
+  o.modal.modes = model.spec.campbell.modes;
+  o.threads = 2;
+  const CampbellResult r = run_campbell(factory, o);
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r.onset);  // one refined crossing: a third linearizer
+  EquilibriumLinearizer::Starts total;
+  for (const auto& l : linearizers) {
+    total.warm += l->starts().warm;
+    total.from_rest += l->starts().from_rest;
+    total.fallbacks += l->starts().fallbacks;
+  }
+  const int n = static_cast<int>(linearizers.size());
+  EXPECT_GE(n, 3);
+  EXPECT_EQ(total.fallbacks, 0);
+  EXPECT_EQ(total.from_rest, n);
+  EXPECT_EQ(total.warm, calls - n);
+  EXPECT_GT(total.warm, static_cast<int>(o.speeds_hz.size()));  // sweep plus bisection
 }
 
 TEST(Equilibrium, FailureNamesTheSpeed) {

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "stability/campbell.h"
+#include "support/journal_case.h"
 
 namespace whirl {
 namespace {
@@ -17,21 +18,15 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMass = 2.0, kStiffness = 1e6, kDamping = 200.0, kCross = 250.0;
 
+// The disk is the one lumped node, its shaft the bearing.
 CaseSpec jeffcott_case() {
-  CaseSpec spec;
-  NodeSpec disk;
-  disk.name = "disk";
-  disk.mass = kMass;
-  spec.rotor.nodes.push_back(disk);
   BearingSpec b;
   b.name = "film";
-  b.node = 0;
   b.kind = BearingKind::kLinear;
   b.linear.stiffness = kStiffness * Eigen::Matrix2d::Identity();
   b.linear.damping = kDamping * Eigen::Matrix2d::Identity();
   b.linear.speed_stiffness << 0.0, kCross, -kCross, 0.0;  // K = K0 + Omega K_s
-  spec.bearings.push_back(b);
-  return spec;
+  return test::journal_in_bearing(kMass, b);
 }
 
 TEST(Linearize, LumpedJeffcottMatricesAndOnset) {

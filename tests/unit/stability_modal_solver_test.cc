@@ -11,20 +11,12 @@
 #include <stdexcept>
 
 #include "stability/mode_tracking.h"
+#include "support/dense_system.h"
 
 namespace whirl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-LinearSystem make_system(const Eigen::MatrixXd& m, const Eigen::MatrixXd& c,
-                         const Eigen::MatrixXd& k) {
-  LinearSystem s;
-  s.mass = m.sparseView();
-  s.damping = c.sparseView();
-  s.stiffness = k.sparseView();
-  return s;
-}
 
 // Fixed-fixed chain of n equal masses m and n + 1 equal springs k (one DOF per mass).
 LinearSystem fixed_chain(int n, double m, double k) {
@@ -33,7 +25,7 @@ LinearSystem fixed_chain(int n, double m, double k) {
     kk(i, i) = 2.0 * k;
     if (i + 1 < n) kk(i, i + 1) = kk(i + 1, i) = -k;
   }
-  return make_system(m * Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Zero(n, n), kk);
+  return test::dense_system(m * Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Zero(n, n), kk);
 }
 
 // Chain frequencies: w_j = 2 sqrt(k/m) sin(j pi / (2 (n + 1))) (e.g. Meirovitch, Fundamentals
@@ -75,9 +67,9 @@ TEST(ModalSolver, OneDofQuantitiesAndOverdampedMode) {
   // m x'' + c x' + k x = 0: lambda = -zeta wn +- i wn sqrt(1 - zeta^2).
   const double m = 2.0, k = 8e4, wn = std::sqrt(k / m);
   const double zeta = 0.05, c = 2.0 * zeta * std::sqrt(k * m);
-  ModalResult r = solve_modes(make_system(Eigen::MatrixXd::Constant(1, 1, m),
-                                          Eigen::MatrixXd::Constant(1, 1, c),
-                                          Eigen::MatrixXd::Constant(1, 1, k)));
+  ModalResult r = solve_modes(test::dense_system(Eigen::MatrixXd::Constant(1, 1, m),
+                                                Eigen::MatrixXd::Constant(1, 1, c),
+                                                Eigen::MatrixXd::Constant(1, 1, k)));
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.modes.size(), 1u);
   const Mode& mode = r.modes[0];
@@ -90,9 +82,9 @@ TEST(ModalSolver, OneDofQuantitiesAndOverdampedMode) {
 
   // zeta = 2: two real roots -wn (2 +- sqrt(3)), frequency 0, no whirl.
   const double c2 = 2.0 * 2.0 * std::sqrt(k * m);
-  r = solve_modes(make_system(Eigen::MatrixXd::Constant(1, 1, m),
-                              Eigen::MatrixXd::Constant(1, 1, c2),
-                              Eigen::MatrixXd::Constant(1, 1, k)));
+  r = solve_modes(test::dense_system(Eigen::MatrixXd::Constant(1, 1, m),
+                                    Eigen::MatrixXd::Constant(1, 1, c2),
+                                    Eigen::MatrixXd::Constant(1, 1, k)));
   ASSERT_EQ(r.modes.size(), 2u);
   for (const Mode& md : r.modes) {
     EXPECT_EQ(md.frequency_hz, 0.0);
@@ -126,7 +118,7 @@ TEST(ModalSolver, RigidRingAngleIsFiltered) {
   m << 1.0, 0.0, 0.0, 1e-6;
   c << 0.0, 0.0, 0.0, 1e-3;
   k << 1e4, 0.0, 0.0, 0.0;
-  LinearSystem s = make_system(m, c, k);
+  LinearSystem s = test::dense_system(m, c, k);
   s.ring_angle_dofs = {1};
   const ModalResult r = solve_modes(s);
   ASSERT_TRUE(r.ok()) << r.message;
@@ -147,7 +139,7 @@ TEST(ModalSolver, MasslessUndampedNodeIsCondensedOnBothPaths) {
   const double w = std::sqrt(k1 * k2 / (k1 + k2) / m);
   ModalOptions o;
   o.modes = 4;
-  const ModalResult r = solve_modes(make_system(mm, c, k), o);
+  const ModalResult r = solve_modes(test::dense_system(mm, c, k), o);
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.modes.size(), 1u);
   EXPECT_NEAR(r.modes[0].frequency_hz, w / (2 * kPi), 1e-12 * w);
@@ -183,7 +175,7 @@ TEST(ModalSolver, SoftPenaltyModeIsReportedSeparately) {
                   k = Eigen::MatrixXd::Zero(2, 2);
   k(0, 0) = 1e4;
   k(1, 1) = 2.25e4;
-  LinearSystem s = make_system(m, c, k);
+  LinearSystem s = test::dense_system(m, c, k);
   s.penalty_dofs = {1};
   ModalOptions o;
   o.modes = 1;
@@ -224,7 +216,7 @@ LinearSystem gyroscopic_chain(int nodes, double omega) {
       }
     }
   }
-  LinearSystem s = make_system(m, c, k);
+  LinearSystem s = test::dense_system(m, c, k);
   for (int i = 0; i < nodes; ++i) s.lateral_pairs.push_back({2 * i, 2 * i + 1});
   return s;
 }

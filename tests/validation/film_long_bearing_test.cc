@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "film/long_film.h"
+#include "film_reynolds_support.h"
 #include "stability/bearing_analysis.h"
 
 namespace whirl {
@@ -50,17 +51,10 @@ TEST(LongBearingValidation, HalfSommerfeldForces) {
   const LongFilm film(spec());
   auto ws = film.make_workspace();
   for (double eps : {0.05, 0.3, 0.6, 0.8, 0.95}) {
-    const double psi = 0.4;
-    FilmKinematics k;
-    k.eccentricity = eps * kC * Eigen::Vector2d(std::cos(psi), std::sin(psi));
-    k.omega_inner = kOmega;
-    const FilmLoads loads = film.compute(k, *ws);
-    const Eigen::Vector2d radial(std::cos(psi), std::sin(psi));
-    const Eigen::Vector2d tangential(-std::sin(psi), std::cos(psi));
-    EXPECT_NEAR(loads.force_on_inner.dot(radial), -radial_force(eps),
-                kForceTolerance * load_capacity(eps)) << eps;
-    EXPECT_NEAR(loads.force_on_inner.dot(tangential), tangential_force(eps),
-                kForceTolerance * load_capacity(eps)) << eps;
+    const FilmKinematics k = testing::displaced(spec(), eps, 0.4, kOmega);
+    const Eigen::Vector2d f = testing::radial_tangential(k, film.compute(k, *ws).force_on_inner);
+    EXPECT_NEAR(f(0), -radial_force(eps), kForceTolerance * load_capacity(eps)) << eps;
+    EXPECT_NEAR(f(1), tangential_force(eps), kForceTolerance * load_capacity(eps)) << eps;
   }
 }
 

@@ -18,25 +18,22 @@
 #include <numbers>
 
 #include "film/short_film.h"
+#include "film_reynolds_support.h"
+#include "short_bearing_stability.h"
 #include "stability/bearing_analysis.h"
 
 namespace whirl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kR = 0.02, kL = 0.01, kC = 50e-6, kEta = 0.01;
+// The short film of the stability tests (short_bearing_stability.h): L/D = 0.25.
+constexpr testing::ShortBearingGeometry kGeometry;
+constexpr double kR = kGeometry.radius, kL = kGeometry.length, kC = kGeometry.clearance,
+                 kEta = kGeometry.viscosity;
 constexpr double kSpeedHz = 100.0;
 constexpr double kOmega = 2.0 * kPi * kSpeedHz;
 
-FilmSpec spec() {
-  FilmSpec s;
-  s.radius = kR;
-  s.length = kL;
-  s.clearance = kC;
-  s.viscosity = kEta;
-  s.model = FilmModelKind::kShort;
-  return s;
-}
+FilmSpec spec() { return testing::short_film(kGeometry); }
 
 double radial_force(double eps) {
   return kEta * kOmega * kR * std::pow(kL, 3) * eps * eps / (kC * kC * std::pow(1 - eps * eps, 2));
@@ -57,17 +54,11 @@ TEST(ShortBearingValidation, OcvirkForces) {
   auto ws = film.make_workspace();
   for (double eps : {0.05, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95}) {
     for (double psi : {-1.2, 0.0, 2.5}) {
-      FilmKinematics k;
-      k.eccentricity = eps * kC * Eigen::Vector2d(std::cos(psi), std::sin(psi));
-      k.omega_inner = kOmega;
-      const FilmLoads loads = film.compute(k, *ws);
-      const Eigen::Vector2d radial(std::cos(psi), std::sin(psi));
-      const Eigen::Vector2d tangential(-std::sin(psi), std::cos(psi));
+      const FilmKinematics k = testing::displaced(spec(), eps, psi, kOmega);
+      const Eigen::Vector2d f = testing::radial_tangential(k, film.compute(k, *ws).force_on_inner);
       // The film pushes the journal back toward the centre and forward in the sense of rotation.
-      EXPECT_NEAR(loads.force_on_inner.dot(radial), -radial_force(eps),
-                  kForceTolerance * load_capacity(eps)) << "eps " << eps;
-      EXPECT_NEAR(loads.force_on_inner.dot(tangential), tangential_force(eps),
-                  kForceTolerance * load_capacity(eps)) << "eps " << eps;
+      EXPECT_NEAR(f(0), -radial_force(eps), kForceTolerance * load_capacity(eps)) << "eps " << eps;
+      EXPECT_NEAR(f(1), tangential_force(eps), kForceTolerance * load_capacity(eps)) << "eps " << eps;
     }
   }
 }
@@ -129,28 +120,14 @@ TEST(ShortBearingValidation, EquilibriumAttitudeAndSommerfeld) {
   }
 }
 
-// Friswell et al. (2010), Sec. 5.5.2: short-bearing coefficients in terms of eps.
+// Friswell et al. (2010), Sec. 5.5.2: short-bearing coefficients in terms of eps
+// (short_bearing_stability.h).
 Eigen::Matrix2d friswell_stiffness(double eps, double load) {
-  const double e2 = eps * eps, pi2 = kPi * kPi;
-  const double h0 = 1.0 / std::pow(pi2 * (1 - e2) + 16 * e2, 1.5);
-  Eigen::Matrix2d a;
-  a(0, 0) = 4 * h0 * (pi2 * (2 - e2) + 16 * e2);
-  a(0, 1) = h0 * kPi * (pi2 * std::pow(1 - e2, 2) - 16 * e2 * e2) / (eps * std::sqrt(1 - e2));
-  a(1, 0) = -h0 * kPi * (pi2 * (1 - e2) * (1 + 2 * e2) + 32 * e2 * (1 + e2)) /
-            (eps * std::sqrt(1 - e2));
-  a(1, 1) = 4 * h0 * (pi2 * (1 + 2 * e2) + 32 * e2 * (1 + e2) / (1 - e2));
-  return load / kC * a;
+  return load / kC * testing::short_bearing_coefficients(eps).a;
 }
 
 Eigen::Matrix2d friswell_damping(double eps, double load) {
-  const double e2 = eps * eps, pi2 = kPi * kPi;
-  const double h0 = 1.0 / std::pow(pi2 * (1 - e2) + 16 * e2, 1.5);
-  Eigen::Matrix2d b;
-  b(0, 0) = 2 * kPi * h0 * std::sqrt(1 - e2) * (pi2 * (1 + 2 * e2) - 16 * e2) / eps;
-  b(0, 1) = -8 * h0 * (pi2 * (1 + 2 * e2) - 16 * e2);
-  b(1, 0) = b(0, 1);
-  b(1, 1) = 2 * kPi * h0 * (pi2 * std::pow(1 - e2, 2) + 48 * e2) / (eps * std::sqrt(1 - e2));
-  return load / (kC * kOmega) * b;
+  return load / (kC * kOmega) * testing::short_bearing_coefficients(eps).b;
 }
 
 // Central differences with the step 1e-3 (c - |e|): truncation ~(1e-3)^2 / 6 ~ 2e-7 relative

@@ -1,12 +1,15 @@
-// Shared closed forms of the short-bearing stability tests (stability_lund_short_bearing_test.cc,
-// stability_jeffcott_short_bearing_test.cc): the Ocvirk short bearing with a pi-film, its static
-// load relation and dimensionless stiffness and damping coefficients, and the two quantities
-// of Lund's threshold (effective stiffness and whirl ratio) evaluated from them.
+// Shared closed forms and set-up of the short-bearing tests (film_short_bearing_test.cc,
+// stability_lund_short_bearing_test.cc, stability_jeffcott_short_bearing_test.cc): the Ocvirk
+// short bearing with a pi-film, its static load relation and dimensionless stiffness and
+// damping coefficients, the two quantities of Lund's threshold (effective stiffness and whirl
+// ratio) evaluated from them and the rigid-rotor threshold speed; the film, load and Campbell
+// sweep the two stability tests share.
 //
 // Closed forms (Friswell, Penny, Garvey, Lees, Dynamics of Rotating Machines, 2010, Sec. 5.5,
 // short bearing): with the Sommerfeld-type load relation
 //   f = eta Omega R L^3 / (4 c^2) * eps sqrt(pi^2 (1 - eps^2) + 16 eps^2) / (1 - eps^2)^2,
-// K = (f/c) a, C = (f/(c Omega)) b in load (u) / perpendicular (v) axes,
+// K = (f/c) a, C = (f/(c Omega)) b in axes u perpendicular to the load and v along it (the
+// load acting in -v; whirl's y and z for a load in -z),
 //   h0 = 1 / (pi^2 (1 - eps^2) + 16 eps^2)^1.5,
 //   a_uu = 4 h0 (pi^2 (2 - eps^2) + 16 eps^2),
 //   a_uv = h0 pi (pi^2 (1 - eps^2)^2 - 16 eps^4) / (eps sqrt(1 - eps^2)),
@@ -28,14 +31,17 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "io/case_spec.h"
+#include "stability/campbell.h"
+#include "stability/operating_point.h"
 
 namespace whirl::testing {
 
 inline constexpr double kShortPi = std::numbers::pi;
 
-// The film of both tests: R = 20 mm, L = 10 mm (L/D = 0.25, where short-bearing theory is the
+// The film of the tests: R = 20 mm, L = 10 mm (L/D = 0.25, where short-bearing theory is the
 // model itself, not an approximation of it), c = 50 um, eta = 10 mPa s.
 struct ShortBearingGeometry {
   double radius = 0.02, length = 0.01, clearance = 50e-6, viscosity = 0.01;
@@ -51,6 +57,20 @@ inline FilmSpec short_film(const ShortBearingGeometry& g) {
   f.cavitation = CavitationKind::kGumbel;
   return f;
 }
+
+// The journal bearing "bearing" with that film at rotor node `node`.
+inline BearingSpec short_bearing(const ShortBearingGeometry& g, int node) {
+  BearingSpec b;
+  b.name = "bearing";
+  b.node = node;
+  b.kind = BearingKind::kJournal;
+  b.film = short_film(g);
+  return b;
+}
+
+// The static load of the stability tests: a 10 kg journal (rigid rotor) or disk (Jeffcott
+// rotor) under gravity.
+inline constexpr double kRotorMass = 10.0, kGravity = 9.81;
 
 // Dimensionless coefficients a, b (rows/columns u, v) at eccentricity ratio e.
 struct ShortBearingCoefficients {
@@ -98,12 +118,36 @@ double bisect(F f, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
-// Static eccentricity ratio at Omega (rad/s) under the load f (N): the load relation above.
-inline double static_eccentricity(const ShortBearingGeometry& g, double omega, double load) {
+// The load relation above: the static load (N) at Omega (rad/s) and eccentricity ratio e.
+inline double short_bearing_load(const ShortBearingGeometry& g, double omega, double e) {
   const double scale = g.viscosity * omega * g.radius * std::pow(g.length, 3) / (4 * g.clearance * g.clearance);
-  return bisect([&](double e) {
-    return scale * e * std::sqrt(kShortPi * kShortPi * (1 - e * e) + 16 * e * e) / std::pow(1 - e * e, 2) - load;
-  }, 1e-9, 1 - 1e-9);
+  return scale * e * std::sqrt(kShortPi * kShortPi * (1 - e * e) + 16 * e * e) / std::pow(1 - e * e, 2);
+}
+
+// Static eccentricity ratio at Omega (rad/s) under the load f (N): the load relation inverted.
+inline double static_eccentricity(const ShortBearingGeometry& g, double omega, double load) {
+  return bisect([&](double e) { return short_bearing_load(g, omega, e) - load; }, 1e-9, 1 - 1e-9);
+}
+
+// Lund's threshold of a rigid rotor of mass m per bearing under the load f (N): the Omega
+// (rad/s) in [lo, hi] where m c Omega^2 / f = kappa / gamma^2 at eps(Omega) (the film's dynamic
+// load is the journal's inertia, k_eq = m gamma^2 Omega^2).
+inline double rigid_rotor_threshold(const ShortBearingGeometry& g, double mass, double load,
+                                    double lo, double hi) {
+  return bisect([&](double w) {
+    const LundThreshold l = lund_threshold(static_eccentricity(g, w, load));
+    return mass * g.clearance * w * w / load - l.kappa / l.gamma2;
+  }, lo, hi);
+}
+
+// The Campbell sweep of the stability tests: 8 speeds from 0.4 to 1.8 times the expected onset
+// (so that it is bracketed and refined), the equilibrium from rest at each, two threads.
+inline CampbellResult sweep_around_onset(const Model& model, double onset_hz, int modes) {
+  CampbellOptions o;
+  for (int i = 0; i < 8; ++i) o.speeds_hz.push_back(onset_hz * (0.4 + 0.2 * i));
+  o.modal.modes = modes;
+  o.threads = 2;
+  return run_campbell([&](double s) { return linearize_at_equilibrium(model, s); }, o);
 }
 
 }  // namespace whirl::testing

@@ -27,6 +27,7 @@
 #include "stability/bearing_analysis.h"
 #include "stability/linearize.h"
 #include "stability/operating_point.h"
+#include "support/journal_case.h"
 
 namespace whirl {
 namespace {
@@ -46,17 +47,6 @@ FilmSpec laval_film(FilmModelKind model) {
   f.n_phi = 48;
   f.n_x = 12;
   return f;
-}
-
-CaseSpec journal_on_film(double mass, const BearingSpec& bearing) {
-  CaseSpec spec;
-  spec.rotor.gravity = {0.0, -kGravity};
-  NodeSpec journal;
-  journal.name = "journal";
-  journal.mass = mass;
-  spec.rotor.nodes.push_back(journal);
-  spec.bearings.push_back(bearing);
-  return spec;
 }
 
 Eigen::Matrix2d block(const Eigen::SparseMatrix<double>& a, int row, int col) {
@@ -84,7 +74,7 @@ TEST_P(AssembledJournalCoefficients, EqualWhirlBearingAtTheSameEquilibrium) {
   b.name = "journal";
   b.kind = BearingKind::kJournal;
   b.film = laval_film(GetParam().model);
-  const Model model = build_model(journal_on_film(mass, b));
+  const Model model = build_model(test::journal_in_bearing(mass, b, kGravity));
   const std::unique_ptr<FilmModel> film = make_film_model(b.film);
   const double tol = GetParam().tolerance;
   for (double speed_hz : {50.0, 150.0, 400.0, 800.0}) {
@@ -137,7 +127,7 @@ TEST(AssembledFloatingRingCoefficients, EqualEachFilmsCoefficientsAtTheRingEquil
   b.outer.length = 6e-3;
   b.outer.clearance = 40e-6;
   b.ring_mass = 5e-3;
-  const Model model = build_model(journal_on_film(0.3, b));
+  const Model model = build_model(test::journal_in_bearing(0.3, b, kGravity));
   const std::unique_ptr<FilmModel> inner = make_film_model(b.inner), outer = make_film_model(b.outer);
   const std::unique_ptr<FilmWorkspace> wi = inner->make_workspace(), wo = outer->make_workspace();
   for (double speed_hz : {500.0, 2000.0}) {

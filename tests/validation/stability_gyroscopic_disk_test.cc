@@ -18,6 +18,7 @@
 #include <numbers>
 
 #include "stability/campbell.h"
+#include "support/dense_system.h"
 
 namespace whirl {
 namespace {
@@ -32,13 +33,7 @@ LinearSystem disk(double speed_hz) {
   Eigen::Matrix4d c = Eigen::Matrix4d::Zero();
   c(2, 3) = omega * kPolar;
   c(3, 2) = -omega * kPolar;
-  LinearSystem s;
-  s.speed_hz = speed_hz;
-  s.mass = m.sparseView();
-  s.damping = c.sparseView();
-  s.stiffness = k.sparseView();
-  s.lateral_pairs = {{0, 1}, {2, 3}};
-  return s;
+  return test::dense_system(m, c, k, {{0, 1}, {2, 3}}, speed_hz);
 }
 
 // Forward (+) and backward (-) tilt frequencies in Hz (magnitudes).

@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include "stability/campbell.h"
+#include "support/dense_system.h"
 
 namespace whirl {
 namespace {
@@ -29,13 +30,7 @@ LinearSystem jeffcott(double speed_hz) {
   Eigen::Matrix2d m = kMass * Eigen::Matrix2d::Identity(),
                   c = kDamping * Eigen::Matrix2d::Identity(), k;
   k << kStiffness, kCross * omega, -kCross * omega, kStiffness;
-  LinearSystem s;
-  s.speed_hz = speed_hz;
-  s.mass = m.sparseView();
-  s.damping = c.sparseView();
-  s.stiffness = k.sparseView();
-  s.lateral_pairs = {{0, 1}};
-  return s;
+  return test::dense_system(m, c, k, {{0, 1}}, speed_hz);
 }
 
 TEST(JeffcottCrossCoupling, OnsetSpeedMatchesClosedForm) {

@@ -31,12 +31,7 @@
 namespace whirl {
 namespace {
 
-using testing::bisect;
-using testing::lund_threshold;
-using testing::LundThreshold;
-
 constexpr double kPi = std::numbers::pi;
-constexpr double kMass = 10.0, kGravity = 9.81;
 const testing::ShortBearingGeometry kGeometry;
 // Threshold speeds are searched in 60..2000 Hz: below 60 Hz the static eccentricity under this
 // load exceeds ~0.756 (gamma^2 < 0, stable), so both criteria change sign once in between.
@@ -44,25 +39,20 @@ constexpr double kBracketLow = 2 * kPi * 60, kBracketHigh = 2 * kPi * 2000;
 
 CaseSpec jeffcott_rotor(double shaft_stiffness) {
   CaseSpec spec;
-  spec.rotor.gravity = {0.0, -kGravity};
+  spec.rotor.gravity = {0.0, -testing::kGravity};
   NodeSpec journal, disk;
   journal.name = "journal";
   journal.mass = 0.0;
   disk.name = "disk";
   disk.x = 0.1;
-  disk.mass = kMass;
+  disk.mass = testing::kRotorMass;
   spec.rotor.nodes = {journal, disk};
   SpringSpec shaft;
   shaft.node_a = 0;
   shaft.node_b = 1;
   shaft.stiffness = shaft_stiffness;
   spec.rotor.springs.push_back(shaft);
-  BearingSpec b;
-  b.name = "bearing";
-  b.node = 0;
-  b.kind = BearingKind::kJournal;
-  b.film = testing::short_film(kGeometry);
-  spec.bearings.push_back(b);
+  spec.bearings.push_back(testing::short_bearing(kGeometry, 0));
   return spec;
 }
 
@@ -72,26 +62,25 @@ struct Threshold {
 
 // The series-spring threshold: m gamma^2 Omega^2 = k_s K_eff / (k_s + K_eff) at eps(Omega).
 Threshold series_spring_threshold(double shaft_stiffness) {
-  const double load = kMass * kGravity, f_over_c = load / kGeometry.clearance;
+  const double load = testing::kRotorMass * testing::kGravity, f_over_c = load / kGeometry.clearance;
   auto margin = [&](double w) {
-    const LundThreshold l = lund_threshold(testing::static_eccentricity(kGeometry, w, load));
+    const testing::LundThreshold l =
+        testing::lund_threshold(testing::static_eccentricity(kGeometry, w, load));
     const double k_eff = l.kappa * f_over_c;
-    return kMass * l.gamma2 * w * w - shaft_stiffness * k_eff / (shaft_stiffness + k_eff);
+    return testing::kRotorMass * l.gamma2 * w * w - shaft_stiffness * k_eff / (shaft_stiffness + k_eff);
   };
-  const double omega = bisect(margin, kBracketLow, kBracketHigh);
+  const double omega = testing::bisect(margin, kBracketLow, kBracketHigh);
   const double eps = testing::static_eccentricity(kGeometry, omega, load);
-  return {omega / (2 * kPi), std::sqrt(lund_threshold(eps).gamma2) * omega / (2 * kPi), eps};
+  return {omega / (2 * kPi), std::sqrt(testing::lund_threshold(eps).gamma2) * omega / (2 * kPi), eps};
 }
 
 TEST(JeffcottShortBearing, NearlyRigidShaftRecoversLundsRigidRotorThreshold) {
   // Self-check of the series form: it reduces to m c Omega^2 / f = kappa / gamma^2 as
   // k_s -> inf; at k_s = 1e12 N/m (3e5 x the film's K_eff ~ 3.2e6 N/m) the threshold moves by
   // O(K_eff / k_s) ~ 3e-6 relative, inside the 1e-4 asked.
-  const double load = kMass * kGravity;
-  const double rigid = bisect([&](double w) {
-    const LundThreshold l = lund_threshold(testing::static_eccentricity(kGeometry, w, load));
-    return kMass * kGeometry.clearance * w * w / load - l.kappa / l.gamma2;
-  }, kBracketLow, kBracketHigh);
+  const double rigid =
+      testing::rigid_rotor_threshold(kGeometry, testing::kRotorMass, testing::kRotorMass * testing::kGravity,
+                                     kBracketLow, kBracketHigh);
   EXPECT_NEAR(series_spring_threshold(1e12).speed_hz, rigid / (2 * kPi), 1e-4 * rigid / (2 * kPi));
 }
 
@@ -108,13 +97,8 @@ TEST(JeffcottShortBearing, OnsetEqualsSeriesSpringLundCriterion) {
     previous_hz = expected.speed_hz;
 
     const Model model = build_model(jeffcott_rotor(shaft_stiffness));
-    CampbellOptions o;
-    for (int i = 0; i < 8; ++i) o.speeds_hz.push_back(expected.speed_hz * (0.4 + 0.2 * i));
     // Disk whirl (forward, backward) and the first-order journal roots: at most 4 modes.
-    o.modal.modes = 4;
-    o.threads = 2;
-    const CampbellResult r =
-        run_campbell([&](double s) { return linearize_at_equilibrium(model, s); }, o);
+    const CampbellResult r = testing::sweep_around_onset(model, expected.speed_hz, 4);
     for (const SpeedStatus& s : r.status) EXPECT_TRUE(s.ok) << s.message;
     ASSERT_TRUE(r.onset);
     EXPECT_FALSE(r.onset_below_range);

@@ -17,34 +17,23 @@
 #include "stability/campbell.h"
 #include "stability/operating_point.h"
 #include "short_bearing_stability.h"
+#include "support/journal_case.h"
 
 namespace whirl {
 namespace {
 
 using testing::bisect;
+using testing::kGravity;
+using testing::kRotorMass;
 using testing::lund_threshold;
-using testing::LundThreshold;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kMass = 10.0, kGravity = 9.81;
 const testing::ShortBearingGeometry kGeometry;
 
 double eccentricity(double omega, double load) { return testing::static_eccentricity(kGeometry, omega, load); }
 
 CaseSpec short_bearing_rotor(double mass, double gravity) {
-  CaseSpec spec;
-  spec.rotor.gravity = {0.0, -gravity};
-  NodeSpec journal;
-  journal.name = "journal";
-  journal.mass = mass;
-  spec.rotor.nodes.push_back(journal);
-  BearingSpec b;
-  b.name = "bearing";
-  b.node = 0;
-  b.kind = BearingKind::kJournal;
-  b.film = testing::short_film(kGeometry);
-  spec.bearings.push_back(b);
-  return spec;
+  return test::journal_in_bearing(mass, testing::short_bearing(kGeometry, 0), gravity);
 }
 
 TEST(LundShortBearing, ClosedFormCriterionChangesSignNear0756) {
@@ -55,21 +44,14 @@ TEST(LundShortBearing, ClosedFormCriterionChangesSignNear0756) {
 }
 
 TEST(LundShortBearing, OnsetSpeedMatchesLundCriterion) {
-  const double load = kMass * kGravity;
-  // Threshold: m c Omega^2 / f = kappa / gamma^2 at eps(Omega).
-  const double omega_c = bisect([&](double w) {
-    const LundThreshold l = lund_threshold(eccentricity(w, load));
-    return kMass * kGeometry.clearance * w * w / load - l.kappa / l.gamma2;
-  }, 2 * kPi * 60, 2 * kPi * 2000);
+  const double load = kRotorMass * kGravity;
+  const double omega_c =
+      testing::rigid_rotor_threshold(kGeometry, kRotorMass, load, 2 * kPi * 60, 2 * kPi * 2000);
   const double onset_hz = omega_c / (2 * kPi);
   ASSERT_LT(eccentricity(omega_c, load), 0.756);
 
-  const Model model = build_model(short_bearing_rotor(kMass, kGravity));
-  CampbellOptions o;
-  for (int i = 0; i < 8; ++i) o.speeds_hz.push_back(onset_hz * (0.4 + 0.2 * i));
-  o.modal.modes = 2;
-  o.threads = 2;
-  const CampbellResult r = run_campbell([&](double s) { return linearize_at_equilibrium(model, s); }, o);
+  const Model model = build_model(short_bearing_rotor(kRotorMass, kGravity));
+  const CampbellResult r = testing::sweep_around_onset(model, onset_hz, 2);
   for (const SpeedStatus& s : r.status) EXPECT_TRUE(s.ok) << s.message;
   ASSERT_TRUE(r.onset);
   EXPECT_FALSE(r.onset_below_range);
@@ -83,11 +65,11 @@ TEST(LundShortBearing, OnsetSpeedMatchesLundCriterion) {
 TEST(LundShortBearing, StableAtAnyMassAboveEccentricity0756) {
   // At eps = 0.8 (speed from the load relation) gamma^2 < 0: stable for any rotor mass at the
   // same static load (gravity scaled so that m g = f).
-  const double load = kMass * kGravity;
+  const double load = kRotorMass * kGravity;
   const double omega = bisect([&](double w) { return eccentricity(w, load) - 0.8; }, 1.0, 1e5);
   ASSERT_LT(lund_threshold(0.8).gamma2, 0.0);
   for (double factor : {1.0, 100.0, 1e4}) {
-    const Model model = build_model(short_bearing_rotor(kMass * factor, kGravity / factor));
+    const Model model = build_model(short_bearing_rotor(kRotorMass * factor, kGravity / factor));
     const ModalResult r = solve_modes(linearize_at_equilibrium(model, omega / (2 * kPi)));
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_TRUE(r.stable()) << "mass x" << factor;

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "stability/modal_solver.h"
+#include "support/dense_system.h"
 
 namespace whirl {
 namespace {
@@ -36,12 +37,7 @@ LinearSystem disk_on_journal(double journal_mass) {
   }
   k.bottomRightCorner<2, 2>() += kb;
   c.bottomRightCorner<2, 2>() = cb;
-  LinearSystem s;
-  s.mass = m.sparseView();
-  s.damping = c.sparseView();
-  s.stiffness = k.sparseView();
-  s.lateral_pairs = {{0, 1}, {2, 3}};
-  return s;
+  return test::dense_system(m, c, k, {{0, 1}, {2, 3}});
 }
 
 TEST(MasslessJournal, SameFiniteEigenvaluesAsTinyJournalMass) {
