@@ -2,6 +2,7 @@
 // film per speed, with CSV, JSON and plots (coefficients over speed, pressure field).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -97,8 +98,23 @@ unset multiplot
   render_plot(context.out(), "bearing_coefficients", body, 1400, 600);
 }
 
+// Column of a film's pressure field at angle t, linear between the field's columns phi
+// (increasing over one period; on the gap grid they crowd where the film is thinnest, so the
+// picture resamples them onto the uniform angles that `with image` needs).
+Eigen::VectorXd pressure_column_at(const Eigen::MatrixXd& p, const Eigen::VectorXd& phi,
+                                   double t) {
+  const double period = 2.0 * std::numbers::pi;
+  const long n = phi.size();
+  t = phi[0] + std::fmod(std::fmod(t - phi[0], period) + period, period);
+  const long hi = std::upper_bound(phi.data(), phi.data() + n, t) - phi.data();  // 1..n
+  const long lo = hi - 1;
+  const double right = hi < n ? phi[hi] : phi[0] + period;
+  const double w = (t - phi[lo]) / (right - phi[lo]);
+  return (1.0 - w) * p.row(lo).transpose() + w * p.row(hi % n).transpose();
+}
+
 // Pressure field of the Reynolds film at the equilibrium of one speed (heat map over phi x x,
-// supply zones outlined, cavitated nodes dotted).
+// supply zones outlined, cavitated nodes dotted at their own angles).
 void write_pressure_field(const CommandContext& context, const FilmModel& film,
                           const BearingPoint& point, const std::string& title) {
   const FilmSpec& spec = film.spec();
@@ -108,21 +124,27 @@ void write_pressure_field(const CommandContext& context, const FilmModel& film,
   k.omega_inner = 2.0 * std::numbers::pi * point.speed_hz;
   film.compute(k, *ws);
   const Eigen::MatrixXd& p = reynolds_pressure(*ws);
+  const Eigen::VectorXd& field_phi = reynolds_field_phi(*ws);
   const Eigen::VectorXd phi = reynolds_phi_nodes(spec), x = reynolds_x_nodes(spec);
+  const auto degrees_in_period = [](double a) {
+    const double d = std::fmod(a * 180.0 / std::numbers::pi, 360.0);
+    return d < 0 ? d + 360.0 : d;
+  };
   {
     std::ofstream field(context.out() / "pressure_field.dat");
     std::ofstream cavitated(context.out() / "pressure_cavitated.dat");
     field << "# phi [deg]  x [mm]  p [bar] (absolute)\n";
     for (int j = 0; j <= phi.size(); ++j) {  // repeat the first column to close the period
-      const int jj = j % phi.size();
-      const double phi_deg = (j == phi.size() ? 360.0 : phi[jj] * 180.0 / std::numbers::pi);
-      for (int i = 0; i < x.size(); ++i) {
-        field << phi_deg << " " << x[i] * 1e3 << " " << p(jj, i) * 1e-5 << "\n";
-        if (p(jj, i) <= spec.cavitation_pressure * (1 + 1e-12) + 1e-9 && j < phi.size())
-          cavitated << phi_deg << " " << x[i] * 1e3 << "\n";
-      }
+      const Eigen::VectorXd column = pressure_column_at(p, field_phi, phi[j % phi.size()]);
+      const double phi_deg = (j == phi.size() ? 360.0 : phi[j] * 180.0 / std::numbers::pi);
+      for (int i = 0; i < x.size(); ++i)
+        field << phi_deg << " " << x[i] * 1e3 << " " << column[i] * 1e-5 << "\n";
       field << "\n";
     }
+    for (int j = 0; j < field_phi.size(); ++j)
+      for (int i = 0; i < x.size(); ++i)
+        if (p(j, i) <= spec.cavitation_pressure * (1 + 1e-12) + 1e-9)
+          cavitated << degrees_in_period(field_phi[j]) << " " << x[i] * 1e3 << "\n";
     cavitated << "# nodes at the cavitation pressure\n";
   }
   std::string zones;

@@ -144,14 +144,15 @@ class ReynoldsFilm final : public FilmModel {
     ws.stats.iterations = its;
     if (its < 0 || !ws.p.allFinite()) {
       throw ReynoldsConvergenceError(fmt::format(
-          "reynolds film: pressure solve did not converge ({}{}, cavitation {}, grid {}x{}) "
+          "reynolds film: pressure solve did not converge ({}{}, cavitation {}, {} grid {}x{}) "
           "at e = ({:.6g}, {:.6g}) m (eccentricity ratio {:.6g}), e' = ({:.6g}, {:.6g}) m/s, "
           "omega_inner = {:.6g} rad/s, omega_outer = {:.6g} rad/s",
           solver_name(ReynoldsSolverKind::kKlu),
           ws.stats.fell_back ? " after projected SOR failed" : "",
-          cavitation_name(spec_.cavitation), spec_.n_phi, spec_.n_x, k.eccentricity.x(),
-          k.eccentricity.y(), geometry_.eccentricity_ratio(k), k.eccentricity_rate.x(),
-          k.eccentricity_rate.y(), k.omega_inner, k.omega_outer));
+          cavitation_name(spec_.cavitation),
+          spec_.phi_grid == PhiGridKind::kGap ? "gap" : "uniform", spec_.n_phi, spec_.n_x,
+          k.eccentricity.x(), k.eccentricity.y(), geometry_.eccentricity_ratio(k),
+          k.eccentricity_rate.x(), k.eccentricity_rate.y(), k.omega_inner, k.omega_outer));
     }
     ws.warm = true;
   }
@@ -180,10 +181,12 @@ class ReynoldsFilm final : public FilmModel {
         p_max = std::max(p_max, p);
         column += p - p_amb;  // the uniform ambient pressure has no resultant
       }
-      fy += column * grid_.cos_phi(j);
-      fz += column * grid_.sin_phi(j);
-      pressure_torque += column * c.dh[j];
-      shear += (c.u_out[j] - c.u_in[j]) / c.h[j];
+      // Quadrature weights phi'(xi_j) dxi (dxi in da): the periodic trapezoid rule in xi.
+      const double m = c.metric[j];
+      fy += m * column * c.cos_phi[j];
+      fz += m * column * c.sin_phi[j];
+      pressure_torque += m * column * c.dh[j];
+      shear += m * (c.u_out[j] - c.u_in[j]) / c.h[j];
     }
     FilmLoads out;
     out.force_on_inner = Eigen::Vector2d(-r * da * fy, -r * da * fz);
@@ -232,6 +235,10 @@ Eigen::VectorXd reynolds_x_nodes(const FilmSpec& spec) {
 
 const Eigen::MatrixXd& reynolds_pressure(const FilmWorkspace& ws) {
   return reynolds_workspace(ws).field;
+}
+
+const Eigen::VectorXd& reynolds_field_phi(const FilmWorkspace& ws) {
+  return reynolds_workspace(ws).columns.phi;
 }
 
 const ReynoldsSolveStats& reynolds_solve_stats(const FilmWorkspace& ws) {

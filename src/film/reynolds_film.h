@@ -1,8 +1,9 @@
 // ReynoldsFilm: the finite-length Reynolds film, paper eq. (4) (eq. (3) for a circular
-// film), finite differences on a regular n_phi x n_x grid, supply zones by the cut-cell
-// formulas (5)-(6), cavitation gumbel / reynolds (Swift-Stieber) / smooth, forces by
-// eq. (10) and friction torques by eq. (9). DESIGN.md 4.3; the discretization is described
-// in reynolds_grid.h, the solvers in reynolds_psor_solver.h and reynolds_klu_solver.h.
+// film), finite differences on an n_phi x n_x grid (uniform in phi, or clustered at the
+// thinnest film), supply zones by the cut-cell formulas (5)-(6), cavitation gumbel /
+// reynolds (Swift-Stieber) / smooth, forces by eq. (10) and friction torques by eq. (9).
+// DESIGN.md 4.3; the discretization is described in reynolds_grid.h, the solvers in
+// reynolds_psor_solver.h and reynolds_klu_solver.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -53,8 +54,9 @@ std::unique_ptr<FilmModel> make_reynolds_film(const FilmSpec& spec);
 std::unique_ptr<FilmModel> make_reynolds_film(const FilmSpec& spec,
                                               const ReynoldsOptions& options);
 
-// Grid coordinates: phi_j = j 2 pi / n_phi (j = 0..n_phi-1, periodic), x_k = -L/2 +
-// (k+1) L/(n_x+1) (k = 0..n_x-1; the ends x = +-L/2 carry the ambient pressure).
+// Grid coordinates: phi_j = j 2 pi / n_phi (j = 0..n_phi-1, periodic; on the gap grid these
+// are the computational nodes xi_j, see reynolds_field_phi), x_k = -L/2 + (k+1) L/(n_x+1)
+// (k = 0..n_x-1; the ends x = +-L/2 carry the ambient pressure).
 Eigen::VectorXd reynolds_phi_nodes(const FilmSpec& spec);
 Eigen::VectorXd reynolds_x_nodes(const FilmSpec& spec);
 
@@ -63,5 +65,8 @@ Eigen::VectorXd reynolds_x_nodes(const FilmSpec& spec);
 // for a workspace of another film model.
 const Eigen::MatrixXd& reynolds_pressure(const FilmWorkspace& ws);
 const ReynoldsSolveStats& reynolds_solve_stats(const FilmWorkspace& ws);
+// The angles phi_j of that field's columns (rad, increasing from about 0 over one period;
+// on the gap grid they depend on the state).
+const Eigen::VectorXd& reynolds_field_phi(const FilmWorkspace& ws);
 
 }  // namespace whirl

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -54,6 +55,18 @@ void validate_zone(const FilmSpec& spec, std::size_t n, const SupplyZoneSpec& z)
 
 }  // namespace
 
+std::complex<double> gap_map_parameter(double ey, double ez, double amplitude) {
+  const double g = 1.0 + amplitude;  // eps against the largest clearance
+  const double eps2 = (ey * ey + ez * ez) / (g * g);
+  // b_S / eps and b_S^2, functions of eps^2 (1 - eps^2 clamped: the film is open, eps < 1).
+  const double beta_s = 1.0 / (g * (1.0 + std::sqrt(std::max(1.0 - eps2, 0.0))));
+  const double b_s2 = beta_s * beta_s * (ey * ey + ez * ez);
+  const double b_max = (1.0 - kGapGridMinStretch) / (1.0 + kGapGridMinStretch);
+  const double r = b_s2 / (b_max * b_max);  // (b_S / b_max)^2
+  const double cap = std::pow(1.0 + (r * r) * (r * r), -0.125);
+  return beta_s * cap * std::complex<double>(ey, ez);
+}
+
 ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
     : geometry_(geometry),
       n_phi_(spec.n_phi),
@@ -61,7 +74,8 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
       length_(spec.length),
       radius_(geometry.radius()),
       c_nom_(geometry.nominal_clearance()),
-      viscosity_(spec.viscosity) {
+      viscosity_(spec.viscosity),
+      gap_(spec.phi_grid == PhiGridKind::kGap) {
   if (spec.n_phi < 8 || spec.n_phi % 2 != 0) {
     throw std::invalid_argument(fmt::format(
         "film: n_phi = {}; expected an even number >= 8 (red-black ordering, periodic)",
@@ -71,6 +85,13 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
     throw std::invalid_argument(fmt::format("film: n_x = {}; expected >= 2", spec.n_x));
   }
   for (std::size_t n = 0; n < spec.supply.size(); ++n) validate_zone(spec, n, spec.supply[n]);
+  if (gap_ && !spec.supply.empty()) {
+    throw std::invalid_argument(fmt::format(
+        "film: phi_grid = gap with {} supply zone(s); expected the uniform phi grid for a film "
+        "with supply zones (the gap grid moves its nodes with the journal, the zones' cut "
+        "cells would change with every state)",
+        spec.supply.size()));
+  }
 
   dphi_ = kTwoPi / n_phi_;
   dx_ = length_ / (n_x_ + 1);
@@ -196,19 +217,74 @@ int ReynoldsGrid::neighbour(Arm a, int i) const {
   return -1;
 }
 
+void ReynoldsGrid::map_nodes(const FilmKinematics& k, ReynoldsColumns& c) const {
+  const std::complex<double> b = gap_map_parameter(
+      k.eccentricity.x() / c_nom_, k.eccentricity.y() / c_nom_, amplitude_);
+  const double scale = 1.0 - std::norm(b);
+  auto map = [&](double cx, double sx, double& cp, double& sp) {
+    // exp(i phi) = z w / conj(w), w = 1 + b conj(z); phi' = (1 - |b|^2) / |w|^2.
+    const std::complex<double> z(cx, sx), w = 1.0 + b * std::conj(z);
+    const double w2 = std::norm(w);
+    const std::complex<double> zeta = z * w * w / w2;
+    cp = zeta.real();
+    sp = zeta.imag();
+    return std::pair{scale / w2, std::arg(w)};
+  };
+  auto lobes = [&](double cp, double sp, double& cl, double& sl) {
+    std::complex<double> zn(1.0, 0.0);
+    const std::complex<double> z(cp, sp);
+    for (int n = 0; n < lobes_; ++n) zn *= z;
+    cl = zn.real();
+    sl = zn.imag();
+  };
+  for (int j = 0; j < n_phi_; ++j) {
+    const auto [m, half_shift] = map(cos_n_[j], sin_n_[j], c.cos_phi[j], c.sin_phi[j]);
+    c.metric[j] = m;
+    c.phi[j] = phi(j) + 2.0 * half_shift;
+    c.metric_face[j] = map(cos_f_[j], sin_f_[j], c.cos_face[j], c.sin_face[j]).first;
+    if (lobes_ > 0) {
+      lobes(c.cos_phi[j], c.sin_phi[j], c.cosl[j], c.sinl[j]);
+      lobes(c.cos_face[j], c.sin_face[j], c.cosl_face[j], c.sinl_face[j]);
+    }
+  }
+}
+
 void ReynoldsGrid::evaluate_columns(const FilmKinematics& k, ReynoldsColumns& c) const {
-  c.h.resize(n_phi_);
-  c.dh.resize(n_phi_);
-  c.u_in.resize(n_phi_);
-  c.u_out.resize(n_phi_);
-  c.h_face.resize(n_phi_);
-  c.rhs.resize(n_phi_);
+  for (auto* v : {&c.phi, &c.cos_phi, &c.sin_phi, &c.metric, &c.metric_face, &c.h, &c.dh,
+                  &c.u_in, &c.u_out, &c.h_face, &c.rhs}) {
+    v->resize(n_phi_);
+  }
+  // Trigonometry of the nodes and faces: cached on the uniform grid, per state on the gap grid.
+  const double *cosn = cos_n_.data(), *sinn = sin_n_.data(), *cosf = cos_f_.data(),
+               *sinf = sin_f_.data();
+  const double *cosln = cosl_n_.data(), *sinln = sinl_n_.data(), *coslf = cosl_f_.data(),
+               *sinlf = sinl_f_.data();
+  if (gap_) {
+    for (auto* v : {&c.cos_face, &c.sin_face, &c.cosl, &c.sinl, &c.cosl_face, &c.sinl_face}) {
+      v->resize(n_phi_);
+    }
+    map_nodes(k, c);
+    cosn = c.cos_phi.data();
+    sinn = c.sin_phi.data();
+    cosf = c.cos_face.data();
+    sinf = c.sin_face.data();
+    cosln = c.cosl.data();
+    sinln = c.sinl.data();
+    coslf = c.cosl_face.data();
+    sinlf = c.sinl_face.data();
+  } else {
+    for (int j = 0; j < n_phi_; ++j) c.phi[j] = phi(j);
+    c.cos_phi = cos_n_;
+    c.sin_phi = sin_n_;
+    c.metric.setOnes();
+    c.metric_face.setOnes();
+  }
   const double ey = k.eccentricity.x(), ez = k.eccentricity.y();
   const double vy = k.eccentricity_rate.x(), vz = k.eccentricity_rate.y();
   const double wi = k.omega_inner, wa = k.omega_outer;
   const bool profiled = profile_on_bore_ || profile_on_journal_;
   // c(phi - theta_s) = c_nom (1 + a cos(n phi - psi)), psi = n (theta_s + phi0), by the
-  // angle-addition formulas on the cached cos/sin(n phi).
+  // angle-addition formulas on cos/sin(n phi).
   const double psi = profiled ? lobes_ * (geometry_.profile_angle(k) + phase_) : 0.0;
   const double cpsi = std::cos(psi), spsi = std::sin(psi);
   const double omega_s = profiled ? geometry_.profile_speed(k) : 0.0;
@@ -216,15 +292,15 @@ void ReynoldsGrid::evaluate_columns(const FilmKinematics& k, ReynoldsColumns& c)
   for (int j = 0; j < n_phi_; ++j) {
     double cl = c_nom_, dcl = 0.0, cl_f = c_nom_;
     if (profiled) {
-      const double cs = cosl_n_[j] * cpsi + sinl_n_[j] * spsi;  // cos(n phi - psi)
-      const double sn = sinl_n_[j] * cpsi - cosl_n_[j] * spsi;  // sin(n phi - psi)
+      const double cs = cosln[j] * cpsi + sinln[j] * spsi;  // cos(n phi - psi)
+      const double sn = sinln[j] * cpsi - cosln[j] * spsi;  // sin(n phi - psi)
       cl = c_nom_ + ca * cs;
       dcl = -ca * lobes_ * sn;
-      cl_f = c_nom_ + ca * (cosl_f_[j] * cpsi + sinl_f_[j] * spsi);
+      cl_f = c_nom_ + ca * (coslf[j] * cpsi + sinlf[j] * spsi);
     }
-    const double h = cl - ey * cos_n_[j] - ez * sin_n_[j];
-    const double dh = dcl + ey * sin_n_[j] - ez * cos_n_[j];
-    const double rate = -dcl * omega_s - vy * cos_n_[j] - vz * sin_n_[j];
+    const double h = cl - ey * cosn[j] - ez * sinn[j];
+    const double dh = dcl + ey * sinn[j] - ez * cosn[j];
+    const double rate = -dcl * omega_s - vy * cosn[j] - vz * sinn[j];
     const double r_in = radius_ - (profile_on_journal_ ? cl - c_nom_ : 0.0);
     const double r_out = radius_ + c_nom_ + (profile_on_bore_ ? cl - c_nom_ : 0.0);
     const double du = (profile_on_bore_ ? wa * dcl : 0.0) - (profile_on_journal_ ? wi * dcl : 0.0);
@@ -232,7 +308,7 @@ void ReynoldsGrid::evaluate_columns(const FilmKinematics& k, ReynoldsColumns& c)
     c.dh[j] = dh;
     c.u_in[j] = wi * r_in;
     c.u_out[j] = wa * r_out;
-    c.h_face[j] = cl_f - ey * cos_f_[j] - ez * sin_f_[j];
+    c.h_face[j] = cl_f - ey * cosf[j] - ez * sinf[j];
     c.rhs[j] = 6.0 * viscosity_ * ((c.u_in[j] + c.u_out[j]) * dh + h * du) / radius_ +
                12.0 * viscosity_ * rate;
   }
@@ -252,15 +328,17 @@ void ReynoldsGrid::assemble(const FilmKinematics& k, const ReynoldsColumns& c,
   const double gx = 1.0 / (dx_ * dx_);
   // Full arms (a = 1) everywhere first: h does not depend on x, so every row is the same.
   for (int j = 0; j < n_phi_; ++j) {
-    const double he = c.h_face[j], hw = c.h_face[j > 0 ? j - 1 : n_phi_ - 1], h = c.h[j];
-    const double we = he * he * he * inv_c3 * gphi, ww = hw * hw * hw * inv_c3 * gphi;
-    const double wx = h * h * h * inv_c3 * gx;
+    const int jw = j > 0 ? j - 1 : n_phi_ - 1;
+    const double he = c.h_face[j], hw = c.h_face[jw], h = c.h[j], m = c.metric[j];
+    const double we = he * he * he * inv_c3 * gphi / c.metric_face[j];
+    const double ww = hw * hw * hw * inv_c3 * gphi / c.metric_face[jw];
+    const double wx = m * h * h * h * inv_c3 * gx;
     s.a_e[j] = we;
     s.a_w[j] = ww;
     s.a_n[j] = wx;
     s.a_s[j] = wx;
     s.a_p[j] = we + ww + wx + wx;
-    s.b[j] = -c.rhs[j] * inv_c3;
+    s.b[j] = -m * c.rhs[j] * inv_c3;
   }
   for (int kk = 1; kk < n_x_; ++kk) {
     for (auto* v : {&s.a_e, &s.a_w, &s.a_n, &s.a_s, &s.a_p, &s.b}) {
@@ -283,17 +361,19 @@ void ReynoldsGrid::assemble_node(int i, int j, const FilmKinematics& k,
   const double gphi = 1.0 / (radius_ * radius_ * dphi_ * dphi_);
   const double gx = 1.0 / (dx_ * dx_);
   auto cube = [inv_c3](double h) { return h * h * h * inv_c3; };
-  double h3e = cube(c.h_face[j]);
-  double h3w = cube(c.h_face[j > 0 ? j - 1 : n_phi_ - 1]);
+  // Cut arms (supply zones) exist on the uniform grid only, where phi' = 1.
+  const int jw = j > 0 ? j - 1 : n_phi_ - 1;
+  double h3e = cube(c.h_face[j]) / c.metric_face[j];
+  double h3w = cube(c.h_face[jw]) / c.metric_face[jw];
   if (!std::isnan(mid_east_[i])) h3e = cube(geometry_.thickness(mid_east_[i], k));
   if (!std::isnan(mid_west_[i])) h3w = cube(geometry_.thickness(mid_west_[i], k));
-  const double h3 = cube(c.h[j]);
+  const double h3 = c.metric[j] * cube(c.h[j]);
   double we = h3e * gphi * arm_scale_[kEast][i];
   double ww = h3w * gphi * arm_scale_[kWest][i];
   double wn = h3 * gx * arm_scale_[kNorth][i];
   double ws = h3 * gx * arm_scale_[kSouth][i];
   s.a_p[i] = we + ww + wn + ws;
-  double b = -c.rhs[j] * inv_c3;
+  double b = -c.metric[j] * c.rhs[j] * inv_c3;
   if (ends_[kEast][i]) { b += we * value_[kEast][i]; we = 0.0; }
   if (ends_[kWest][i]) { b += ww * value_[kWest][i]; ww = 0.0; }
   if (ends_[kNorth][i]) { b += wn * value_[kNorth][i]; wn = 0.0; }

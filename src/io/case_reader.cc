@@ -938,6 +938,11 @@ class CaseReader {
         film.n_x = ctx_.integer((*a)[1], s.key_path("grid") + "[1]", 4).value_or(film.n_x);
       }
     }
+    film.phi_grid = s.choice<PhiGridKind>("phi_grid",
+                                          {{"uniform", PhiGridKind::kUniform},
+                                           {"gap", PhiGridKind::kGap}},
+                                          film.phi_grid)
+                        .value_or(film.phi_grid);
     film.cavitation_pressure = s.quantity_or("cavitation_pressure", QuantityKind::kPressure,
                                              film.cavitation_pressure, kNonNegative);
     film.ambient_pressure =
@@ -964,6 +969,12 @@ class CaseReader {
                                   film.cavitation_pressure)) {
         film.supply.push_back(*zone);
       }
+    }
+    if (film.phi_grid == PhiGridKind::kGap && !film.supply.empty()) {
+      // The gap grid's nodes move with the journal; supply-zone cut cells would change per state.
+      s.bad(*s.get("phi_grid"), "phi_grid",
+            fmt::format("\"uniform\" for a film with supply zones ({} has {})",
+                        s.key_path("supply"), film.supply.size()));
     }
     s.finish();
     if (!radius || !length || !clearance || !viscosity) return std::nullopt;

@@ -88,6 +88,9 @@ struct RotorSpec {
 enum class FilmModelKind { kShort, kLong, kReynolds };
 enum class CavitationKind { kGumbel, kReynolds, kSmooth };
 enum class ProfileSurface { kBore, kJournal };  // outer / inner surface of the film
+// Reynolds film nodes in phi: uniform, or clustered at the thinnest film by a map that
+// follows the journal (reynolds_grid.h).
+enum class PhiGridKind { kUniform, kGap };
 
 // c(phi) = c_nom (1 + amplitude cos(lobes (phi - phase))) on the given surface.
 struct ProfileSpec {
@@ -113,6 +116,7 @@ struct FilmSpec {
   CavitationKind cavitation = CavitationKind::kGumbel;
   int n_phi = 48;
   int n_x = 12;
+  PhiGridKind phi_grid = PhiGridKind::kUniform;  // kGap: no supply zones
   double ambient_pressure = 0.0;     // Pa, absolute, at both axial ends
   double cavitation_pressure = 0.0;  // Pa, absolute
   std::optional<ProfileSpec> profile;
