@@ -1,13 +1,14 @@
 // Reynolds film benchmarks: microseconds per pressure solve (with assembly and loads),
 // cold and warm-started, for the grids 36x8 .. 128x32, both solvers and every cavitation
-// law; and force + full finite-difference Jacobian of one film at 48x12.
+// law; and force + the finite-difference Jacobian that Bearing::coefficients takes of one
+// film (positions and velocities, central differences: 1 + 2 x 4 = 9 solves) at 48x12.
 //
 // Problem: plain film, L/D = 0.56, c/R = 1e-3, eps = 0.6, journal at 1000 rad/s.
 // warm: consecutive solves alternate between two positions 1e-3 c apart (as in a time
 // step), on one workspace. cold: a fresh workspace per solve (includes its allocation and,
 // for KLU, the symbolic analysis).
-// Targets on the development machine: <= 15 us warm at 48x12, <= 40 us at 64x16, and
-// <= 250 us for force + Jacobian at 48x12. Configure with -DWHIRL_NATIVE=ON for
+// Targets on the development machine (issue #3): <= 15 us warm at 48x12, <= 40 us at
+// 64x16, and <= 250 us for force + Jacobian at 48x12. Configure with -DWHIRL_NATIVE=ON for
 // -march=native figures (the context line "whirl_build" says which build ran).
 #include <benchmark/benchmark.h>
 
@@ -82,42 +83,39 @@ void solve_args(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_ReynoldsSolve)->Apply(solve_args)->Unit(benchmark::kMicrosecond);
 
-// Force and the central-difference Jacobian with respect to the eccentricity (2), its
-// rate (2) and the journal speed (1): 11 warm solves at 48x12, PSOR.
+// Force and the central-difference Jacobian with respect to the eccentricity (2) and its
+// rate (2), with the steps and in the order of Bearing::coefficients (bearing.cc: 1e-4 c
+// and 1e-4 c Omega; position j, then velocity j): 9 warm solves at 48x12, PSOR.
 void BM_ReynoldsForceAndJacobian(benchmark::State& st) {
   const auto cav = static_cast<CavitationKind>(st.range(0));
   const FilmSpec s = bench_film(1, cav);
   auto film = make_reynolds_film(s, {.solver = ReynoldsSolverKind::kPsor});
   auto ws = film->make_workspace();
   const FilmKinematics k0 = bench_state(s, 0.0);
-  const double de = 1e-4 * s.clearance, dv = de * k0.omega_inner, dw = 1e-4 * k0.omega_inner;
+  const double de = 1e-4 * s.clearance, dv = de * k0.omega_inner;
   film->compute(k0, *ws);
-  Eigen::Matrix<double, 2, 5> jac;
+  Eigen::Matrix2d stiffness, damping;
+  const auto column = [&](auto perturb, double step) {
+    FilmKinematics kp = k0, km = k0;
+    perturb(kp, step);
+    perturb(km, -step);
+    return Eigen::Vector2d(
+        (film->compute(kp, *ws).force_on_inner - film->compute(km, *ws).force_on_inner) /
+        (2 * step));
+  };
   for (auto _ : st) {
     const FilmLoads f0 = film->compute(k0, *ws);
-    for (int q = 0; q < 5; ++q) {
-      FilmKinematics kp = k0, km = k0;
-      double step;
-      if (q < 2) {
-        step = de;
-        kp.eccentricity[q] += de;
-        km.eccentricity[q] -= de;
-      } else if (q < 4) {
-        step = dv;
-        kp.eccentricity_rate[q - 2] += dv;
-        km.eccentricity_rate[q - 2] -= dv;
-      } else {
-        step = dw;
-        kp.omega_inner += dw;
-        km.omega_inner -= dw;
-      }
-      jac.col(q) = (film->compute(kp, *ws).force_on_inner -
-                    film->compute(km, *ws).force_on_inner) / (2 * step);
+    for (int j = 0; j < 2; ++j) {
+      stiffness.col(j) = column([j](FilmKinematics& k, double d) { k.eccentricity[j] += d; }, de);
+      damping.col(j) =
+          column([j](FilmKinematics& k, double d) { k.eccentricity_rate[j] += d; }, dv);
     }
     benchmark::DoNotOptimize(f0);
-    benchmark::DoNotOptimize(jac);
+    benchmark::DoNotOptimize(stiffness);
+    benchmark::DoNotOptimize(damping);
   }
-  st.SetLabel(std::string("48x12 psor ") + cavitation_label(static_cast<int>(st.range(0))));
+  st.SetLabel(std::string("48x12 psor ") + cavitation_label(static_cast<int>(st.range(0))) +
+              ", 9 solves");
 }
 BENCHMARK(BM_ReynoldsForceAndJacobian)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
@@ -130,7 +128,8 @@ int main(int argc, char** argv) {
 #if defined(__AVX2__)
   benchmark::AddCustomContext("whirl_build", "AVX2 or better throughout (e.g. WHIRL_NATIVE=ON)");
 #else
-  benchmark::AddCustomContext("whirl_build", "x86-64 baseline, SOR kernel cloned for x86-64-v3");
+  benchmark::AddCustomContext("whirl_build",
+                              "x86-64 baseline, SOR loops cloned for x86-64-v4 and x86-64-v3");
 #endif
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -33,11 +33,16 @@ struct CavitationLaw {
   double p_cav = 0.0;  // Pa, absolute
   double delta = 0.0;  // Pa, smooth cut-off depth (kSmooth only; the ramp is 2 delta wide)
 
-  // Smooth law: G(p*), branch-free (selects only) so that the SOR row loop vectorizes.
+  // Smooth law: G(p*), branch-free (selects only) so that the SOR row loop vectorizes. In
+  // u = 2 delta t = min(y+, 2 delta) (fewer operations than in t):
+  //   G = p* + (y+ - u) + u^3 (1/(4 delta^2) - u/(16 delta^3)).
   double smooth_value(double p_free) const {
-    const double t = smooth_ramp(p_free);
     const double y = p_cav - p_free;
-    return p_free + (y > 0.0 ? y : 0.0) - 2.0 * delta * t * (1.0 - t * t * (1.0 - 0.5 * t));
+    const double yp = y > 0.0 ? y : 0.0;
+    const double w = 2.0 * delta;
+    const double u = yp < w ? yp : w;
+    const double c2 = 0.25 / (delta * delta), c3 = c2 / (4.0 * delta);
+    return p_free + ((yp - u) + u * u * (u * (c2 - c3 * u)));
   }
   // dG/dp* of the smooth law.
   double smooth_slope(double p_free) const {

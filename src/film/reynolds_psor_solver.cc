@@ -11,74 +11,134 @@ namespace whirl {
 
 // Colour c, row k: packed index m holds the node j = 2 m + s, s = (k + c) % 2. Its phi
 // neighbours are the other colour's packed m + s (east) and m + s - 1 (west) in the same
-// row, its x neighbours the other colour's packed m in rows k +- 1.
+// row, its x neighbours the other colour's packed m in rows k +- 1. s is the same for all
+// even (all odd) rows of a colour, and with the rows stored by parity the x neighbours of
+// an even (odd) row are a fixed offset away: each block of rows is one loop (relax_block).
 ReynoldsPsorSolver::ReynoldsPsorSolver(const ReynoldsGrid& grid, double relaxation)
-    : n_phi_(grid.n_phi()), n_x_(grid.n_x()), half_(grid.n_phi() / 2), width_(half_ + 2) {
+    : n_phi_(grid.n_phi()),
+      n_x_(grid.n_x()),
+      half_(grid.n_phi() / 2),
+      width_(half_ + 2),
+      n_even_((n_x_ + 1) / 2),
+      n_odd_(n_x_ / 2) {
   const double a_x = 1.0 / (grid.dx() * grid.dx());
   const double a_phi = grid.phi_weight();
   const double rho = (a_phi + a_x * std::cos(std::numbers::pi / (n_x_ + 1))) / (a_phi + a_x);
   omega_ = relaxation > 0.0 ? relaxation : 2.0 / (1.0 + std::sqrt(1.0 - rho * rho));
-  for (int c = 0; c < 2; ++c) {
-    for (auto* a : {&ae_, &aw_, &an_, &as_, &b_, &p_}) (*a)[c].assign((n_x_ + 2) * width_, 0.0);
-  }
+  // 8 doubles = 64 bytes. Zero entries before each block and after the last one: the
+  // sweeps read one entry before and up to one row after a block.
+  constexpr std::size_t kLine = 8;
+  const auto round_up = [](std::size_t n) { return (n + kLine - 1) / kLine * kLine; };
+  even0_ = kLine;
+  odd0_ = static_cast<int>(round_up(even0_ + (n_even_ + 1) * width_));
+  stride_ = round_up(odd0_ + (n_odd_ + 1) * width_ + 1);
+  while ((stride_ * sizeof(double) + 512) % 4096 < 1024) stride_ += kLine;
+  storage_.assign((2 * kArrays + 1) * stride_ + kLine, 0.0);
+  const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
+  origin_ = (kLine - address / sizeof(double) % kLine) % kLine;
+  double* inner = storage_.data() + origin_ + 2 * kArrays * stride_;
+  for (int k = 0; k < n_x_; ++k) std::fill_n(inner + node0(k), half_, 1.0);
+  inv_.resize(n_phi_);
 }
 
-void ReynoldsPsorSolver::pack(const ReynoldsStencil& s, const Eigen::VectorXd& p) {
-  for (int c = 0; c < 2; ++c) {
-    for (int k = 0; k < n_x_; ++k) {
-      const int sh = (k + c) & 1, i0 = sh + n_phi_ * k, q0 = (k + 1) * width_ + 1;
-      const double* __restrict a_e = s.a_e.data() + i0;
-      const double* __restrict a_w = s.a_w.data() + i0;
-      const double* __restrict a_n = s.a_n.data() + i0;
-      const double* __restrict a_s = s.a_s.data() + i0;
-      const double* __restrict a_p = s.a_p.data() + i0;
-      const double* __restrict b = s.b.data() + i0;
-      const double* __restrict p_in = p.data() + i0;
-      double* __restrict ae = ae_[c].data() + q0;
-      double* __restrict aw = aw_[c].data() + q0;
-      double* __restrict an = an_[c].data() + q0;
-      double* __restrict as = as_[c].data() + q0;
-      double* __restrict bb = b_[c].data() + q0;
-      double* __restrict pc = p_[c].data() + q0;
-      for (int m = 0; m < half_; ++m) {
-        // Rows scaled by 1/a_p: the Gauss-Seidel value is then a plain weighted sum.
-        const double inv = 1.0 / a_p[2 * m];
-        ae[m] = a_e[2 * m] * inv;
-        aw[m] = a_w[2 * m] * inv;
-        an[m] = a_n[2 * m] * inv;
-        as[m] = a_s[2 * m] * inv;
-        bb[m] = b[2 * m] * inv;
-        pc[m] = p_in[2 * m];
-      }
+// AVX-512 and AVX2/FMA clones of the loops over the nodes, chosen at load time (GCC on
+// x86-64 only; not when the whole build already targets AVX2 or better, e.g. WHIRL_NATIVE).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
+#define WHIRL_ROW_KERNEL_ATTRIBUTES \
+  [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
+#else
+#define WHIRL_ROW_KERNEL_ATTRIBUTES
+#endif
+
+namespace {
+
+constexpr std::int64_t kMagnitudeBits = 0x7fffffffffffffff;  // all but the sign bit
+
+// One colour's packed row: coefficients divided by a_p, and the pressures.
+struct PackedRow {
+  double *ae, *aw, *an, *as, *b, *p;
+};
+
+// Natural-order row (n = 2 half nodes) into the packed rows of its even and odd nodes;
+// returns max |p - p_ref| over the row (as bits, see ReynoldsPsorSolver::scale()). One
+// loop per array: GCC vectorizes these (one loop over all arrays it does not).
+WHIRL_ROW_KERNEL_ATTRIBUTES std::int64_t pack_row(
+    int half, const double* __restrict a_e, const double* __restrict a_w,
+    const double* __restrict a_n, const double* __restrict a_s, const double* __restrict a_p,
+    const double* __restrict b, const double* __restrict p, double p_ref, PackedRow even,
+    PackedRow odd, double* __restrict inv) {
+  // Rows scaled by 1/a_p: the Gauss-Seidel value is then a plain weighted sum.
+  for (int m = 0; m < 2 * half; ++m) inv[m] = 1.0 / a_p[m];
+  const auto scaled = [&](const double* __restrict in, double* __restrict out_even,
+                          double* __restrict out_odd) {
+    for (int m = 0; m < half; ++m) {
+      out_even[m] = in[2 * m] * inv[2 * m];
+      out_odd[m] = in[2 * m + 1] * inv[2 * m + 1];
     }
-    refresh_ghosts(c);
+  };
+  scaled(a_e, even.ae, odd.ae);
+  scaled(a_w, even.aw, odd.aw);
+  scaled(a_n, even.an, odd.an);
+  scaled(a_s, even.as, odd.as);
+  scaled(b, even.b, odd.b);
+  double* __restrict p_even = even.p;
+  double* __restrict p_odd = odd.p;
+  std::int64_t out = 0;
+  for (int m = 0; m < 2 * half; ++m) {
+    const std::int64_t bits = std::bit_cast<std::int64_t>(p[m] - p_ref) & kMagnitudeBits;
+    out = bits > out ? bits : out;
   }
+  for (int m = 0; m < half; ++m) {
+    p_even[m] = p[2 * m];
+    p_odd[m] = p[2 * m + 1];
+  }
+  return out;
+}
+
+}  // namespace
+
+// Row k's even nodes j = 2 m belong to colour k % 2, its odd ones to the other colour: one
+// pass over the row fills both (unit-stride reads, one division per node).
+double ReynoldsPsorSolver::pack(const ReynoldsStencil& s, const Eigen::VectorXd& p,
+                                double p_ref) {
+  std::int64_t bits = 0;
+  for (int k = 0; k < n_x_; ++k) {
+    const int i0 = n_phi_ * k, q0 = node0(k);
+    auto row = [&](int c) {
+      return PackedRow{array(kAe, c) + q0, array(kAw, c) + q0, array(kAn, c) + q0,
+                       array(kAs, c) + q0, array(kB, c) + q0,  array(kP, c) + q0};
+    };
+    bits = std::max(bits, pack_row(half_, s.a_e.data() + i0, s.a_w.data() + i0,
+                                   s.a_n.data() + i0, s.a_s.data() + i0, s.a_p.data() + i0,
+                                   s.b.data() + i0, p.data() + i0, p_ref, row(k & 1),
+                                   row(1 - (k & 1)), inv_.data()));
+  }
+  for (int c = 0; c < 2; ++c) refresh_ghosts(c);
+  return std::max(std::bit_cast<double>(bits), kPressureScaleFloor);
 }
 
 void ReynoldsPsorSolver::unpack(Eigen::VectorXd& p) const {
-  for (int c = 0; c < 2; ++c) {
-    for (int k = 0; k < n_x_; ++k) {
-      const int sh = (k + c) & 1;
-      double* __restrict out = p.data() + sh + n_phi_ * k;
-      const double* __restrict pc = p_[c].data() + (k + 1) * width_ + 1;
-      for (int m = 0; m < half_; ++m) out[2 * m] = pc[m];
+  for (int k = 0; k < n_x_; ++k) {
+    const int q0 = node0(k);
+    const double* __restrict even = array(kP, k & 1) + q0;
+    const double* __restrict odd = array(kP, 1 - (k & 1)) + q0;
+    double* __restrict out = p.data() + n_phi_ * k;
+    for (int m = 0; m < half_; ++m) {
+      out[2 * m] = even[m];
+      out[2 * m + 1] = odd[m];
     }
   }
 }
 
 void ReynoldsPsorSolver::refresh_ghosts(int c) {
   for (int k = 0; k < n_x_; ++k) {
-    double* row = &p_[c][(k + 1) * width_];
-    row[0] = row[half_];
-    row[half_ + 1] = row[1];
+    double* row = array(kP, c) + node0(k);
+    row[-1] = row[half_ - 1];
+    row[half_] = row[0];
   }
 }
 
-namespace {
-constexpr std::int64_t kMagnitudeBits = 0x7fffffffffffffff;  // all but the sign bit
-}  // namespace
-
-// The maxima here and in the kernel are taken over the bit patterns of the magnitudes as
+// The maxima here and in the kernels are taken over the bit patterns of the magnitudes as
 // int64 (for nonnegative doubles the same order, and a NaN compares above every finite
 // value): an integer maximum is associative, so the reduction vectorizes, which a
 // floating-point one does not without -ffast-math.
@@ -86,7 +146,7 @@ double ReynoldsPsorSolver::scale(double p_ref) const {
   std::int64_t out = 0;
   for (int c = 0; c < 2; ++c) {
     for (int k = 0; k < n_x_; ++k) {
-      const double* row = &p_[c][(k + 1) * width_ + 1];
+      const double* row = array(kP, c) + node0(k);
       for (int m = 0; m < half_; ++m) {
         const std::int64_t bits = std::bit_cast<std::int64_t>(row[m] - p_ref) & kMagnitudeBits;
         out = bits > out ? bits : out;
@@ -96,60 +156,41 @@ double ReynoldsPsorSolver::scale(double p_ref) const {
   return std::max(std::bit_cast<double>(out), kPressureScaleFloor);
 }
 
-// AVX2/FMA clone of the row kernel, chosen at load time (GCC on x86-64 only; not when the
-// whole build already targets AVX2 or better, e.g. WHIRL_NATIVE).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
-#define WHIRL_ROW_KERNEL_ATTRIBUTES [[gnu::target_clones("arch=x86-64-v3", "default")]]
-#else
-#define WHIRL_ROW_KERNEL_ATTRIBUTES
-#endif
-
 namespace {
 
-// All rows of one colour c: row k's packed m has its east neighbour at the other colour's
-// packed m + s and its west one at m + s - 1 (s = (k + c) % 2), its x neighbours at m in
-// rows k +- 1. With kTrack, returns the largest change (maximum of the bit patterns, see
-// scale()). One call per colour keeps the short rows free of call overhead.
+// One block of rows of one colour as a single loop over n entries, ghost columns included
+// (their coefficients are zero; refresh_ghosts() overwrites what the loop leaves there):
+// east and west neighbours at the other colour's q + s and q + s - 1, north and south at
+// q + north and q + south. With kTrack, returns the largest change at the nodes (maximum of
+// the bit patterns, see scale()).
 template <CavitationKind kKind, bool kTrack>
-WHIRL_ROW_KERNEL_ATTRIBUTES double relax_colour(
-    int n_x, int half, int width, int colour, double w, const CavitationLaw law,
-    double* __restrict pc_all, const double* __restrict po_all, const double* __restrict ae_all,
-    const double* __restrict aw_all, const double* __restrict an_all,
-    const double* __restrict as_all, const double* __restrict b_all) {
+WHIRL_ROW_KERNEL_ATTRIBUTES double relax_block(
+    int n, int s, int north, int south, double w, const CavitationLaw law,
+    double* __restrict pc, const double* __restrict po, const double* __restrict ae,
+    const double* __restrict aw, const double* __restrict an, const double* __restrict as,
+    const double* __restrict bb, const double* __restrict interior) {
   std::int64_t change = 0;
-  for (int k = 0; k < n_x; ++k) {
-    const int sh = (k + colour) & 1;
-    const int q0 = (k + 1) * width + 1;  // the row's first node, in every array
-    double* __restrict pc = pc_all + q0;
-    const double* __restrict po = po_all + q0 + sh;
-    const double* __restrict pn = po_all + q0 + width;
-    const double* __restrict ps = po_all + q0 - width;
-    const double* __restrict ae = ae_all + q0;
-    const double* __restrict aw = aw_all + q0;
-    const double* __restrict an = an_all + q0;
-    const double* __restrict as = as_all + q0;
-    const double* __restrict bb = b_all + q0;
-    for (int m = 0; m < half; ++m) {
-      const double old = pc[m];
-      const double gs = ae[m] * po[m] + aw[m] * po[m - 1] + an[m] * pn[m] + as[m] * ps[m] + bb[m];
-      double next;
-      if constexpr (kKind == CavitationKind::kGumbel) {
-        next = old + w * (gs - old);
-      } else if constexpr (kKind == CavitationKind::kReynolds) {
-        next = old + w * (gs - old);
-        next = next > law.p_cav ? next : law.p_cav;
-      } else {
-        next = old + w * (law.smooth_value(gs) - old);
-      }
-      pc[m] = next;
-      if constexpr (kTrack) {
-        const std::int64_t bits = std::bit_cast<std::int64_t>(next - old) & kMagnitudeBits;
-        change = bits > change ? bits : change;
-      }
+  const double* __restrict pe = po + s;
+  const double* __restrict pn = po + north;
+  const double* __restrict ps = po + south;
+  for (int q = 0; q < n; ++q) {
+    const double old = pc[q];
+    const double gs = ae[q] * pe[q] + aw[q] * pe[q - 1] + an[q] * pn[q] + as[q] * ps[q] + bb[q];
+    double next;
+    if constexpr (kKind == CavitationKind::kGumbel) {
+      next = old + w * (gs - old);
+    } else if constexpr (kKind == CavitationKind::kReynolds) {
+      next = old + w * (gs - old);
+      next = next > law.p_cav ? next : law.p_cav;
+    } else {
+      next = old + w * (law.smooth_value(gs) - old);
     }
-    // Periodic ghosts of this row (read by the other colour's next half-sweep only).
-    pc[-1] = pc[half - 1];
-    pc[half] = pc[0];
+    pc[q] = next;
+    if constexpr (kTrack) {
+      const double d = (next - old) * interior[q];
+      const std::int64_t bits = std::bit_cast<std::int64_t>(d) & kMagnitudeBits;
+      change = bits > change ? bits : change;
+    }
   }
   return std::bit_cast<double>(change);
 }
@@ -158,25 +199,35 @@ WHIRL_ROW_KERNEL_ATTRIBUTES double relax_colour(
 
 template <CavitationKind kKind>
 int ReynoldsPsorSolver::iterate(const CavitationLaw& law, double p_ref, double tolerance,
-                                int max_sweeps) {
+                                int max_sweeps, double field_scale) {
+  // Blocks (even rows, odd rows): first entry (row's ghost column) and length, and the
+  // offsets of the x neighbours (rows k + 1, k - 1) in the other colour's array.
+  const int first[2] = {even0_, odd0_}, length[2] = {n_even_ * width_, n_odd_ * width_};
+  const int north[2] = {odd0_ - even0_, even0_ - odd0_ + width_};
+  const int south[2] = {north[0] - width_, north[1] - width_};
   // The field's scale max|p - p_ref| is refreshed only when a sweep's change is small
   // enough to possibly meet the criterion (a scale that is too large would loosen it), or
   // so large against the scale that the field is still being built up (a cold start from
   // p_ref: a scale that stays too small would tighten the criterion to roundoff), which
   // keeps the sweep loop lean. Every kCheckEvery-th sweep tracks its change (at most
-  // kCheckEvery - 1 extra sweeps).
+  // kCheckEvery - 1 extra sweeps; tracking costs about a third of a sweep).
   constexpr int kCheckEvery = 3;
   constexpr double kGrowing = 1e-2;
-  double field_scale = scale(p_ref);
   for (int sweep = 1; sweep <= max_sweeps; ++sweep) {
     const bool track = sweep % kCheckEvery == 0 || sweep == max_sweeps;
+    auto* kernel = track ? &relax_block<kKind, true> : &relax_block<kKind, false>;
     double change = 0.0;
     for (int c = 0; c < 2; ++c) {
       const int o = 1 - c;
-      auto* kernel = track ? &relax_colour<kKind, true> : &relax_colour<kKind, false>;
-      change = std::max(change, kernel(n_x_, half_, width_, c, omega_, law, p_[c].data(),
-                                       p_[o].data(), ae_[c].data(), aw_[c].data(),
-                                       an_[c].data(), as_[c].data(), b_[c].data()));
+      for (int blk = 0; blk < 2; ++blk) {
+        const int q = first[blk];
+        change = std::max(
+            change, kernel(length[blk], (c + blk) & 1, north[blk], south[blk], omega_, law,
+                           array(kP, c) + q, array(kP, o) + q, array(kAe, c) + q,
+                           array(kAw, c) + q, array(kAn, c) + q, array(kAs, c) + q,
+                           array(kB, c) + q, interior() + q));
+      }
+      refresh_ghosts(c);  // read by the other colour's next half-sweep
     }
     if (!track) continue;
     if (change <= tolerance * field_scale || change > kGrowing * field_scale) {
@@ -189,17 +240,17 @@ int ReynoldsPsorSolver::iterate(const CavitationLaw& law, double p_ref, double t
 
 int ReynoldsPsorSolver::solve(const ReynoldsStencil& s, const CavitationLaw& law, double p_ref,
                               double tolerance, int max_sweeps, Eigen::VectorXd& p) {
-  pack(s, p);
+  const double field_scale = pack(s, p, p_ref);
   int sweeps = -1;
   switch (law.kind) {
     case CavitationKind::kGumbel:
-      sweeps = iterate<CavitationKind::kGumbel>(law, p_ref, tolerance, max_sweeps);
+      sweeps = iterate<CavitationKind::kGumbel>(law, p_ref, tolerance, max_sweeps, field_scale);
       break;
     case CavitationKind::kReynolds:
-      sweeps = iterate<CavitationKind::kReynolds>(law, p_ref, tolerance, max_sweeps);
+      sweeps = iterate<CavitationKind::kReynolds>(law, p_ref, tolerance, max_sweeps, field_scale);
       break;
     case CavitationKind::kSmooth:
-      sweeps = iterate<CavitationKind::kSmooth>(law, p_ref, tolerance, max_sweeps);
+      sweeps = iterate<CavitationKind::kSmooth>(law, p_ref, tolerance, max_sweeps, field_scale);
       break;
   }
   unpack(p);

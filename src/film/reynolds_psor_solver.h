@@ -1,6 +1,7 @@
 // Red-black projected SOR for the Reynolds stencil (reynolds_grid.h) with the cavitation
-// laws of reynolds_cavitation.h, packed by colour along phi so that each half-row is a
-// contiguous, branch-free loop; warm-started from the caller's field.
+// laws of reynolds_cavitation.h, packed by colour along phi and, within a colour, by the
+// parity of the row, so that a colour's even (odd) rows are one contiguous, branch-free
+// loop; warm-started from the caller's field.
 //
 // Convergence: a full sweep (both colours; every third sweep is checked) that changes no
 // node by more than tolerance * max_i |p_i - p_ref| (p_ref = the ambient pressure) ends
@@ -32,20 +33,38 @@ class ReynoldsPsorSolver {
 
  private:
   template <CavitationKind kKind>
-  int iterate(const CavitationLaw& law, double p_ref, double tolerance, int max_sweeps);
-  void pack(const ReynoldsStencil& s, const Eigen::VectorXd& p);
+  int iterate(const CavitationLaw& law, double p_ref, double tolerance, int max_sweeps,
+              double field_scale);
+  // Also returns the start field's scale(p_ref).
+  double pack(const ReynoldsStencil& s, const Eigen::VectorXd& p, double p_ref);
   void unpack(Eigen::VectorXd& p) const;
   void refresh_ghosts(int colour);
   double scale(double p_ref) const;  // max |p - p_ref| over the field
+  // Offset of row k's packed node 0 in every per-colour array.
+  int node0(int k) const { return (k % 2 == 0 ? even0_ : odd0_) + k / 2 * width_ + 1; }
+  enum Array { kAe, kAw, kAn, kAs, kB, kP, kArrays };
+  double* array(Array a, int c) { return storage_.data() + origin_ + (2 * a + c) * stride_; }
+  const double* array(Array a, int c) const {
+    return storage_.data() + origin_ + (2 * a + c) * stride_;
+  }
+  const double* interior() const { return array(kArrays, 0); }
 
   int n_phi_, n_x_, half_;  // half_ = n_phi / 2 nodes per colour and row
   int width_;               // half_ + 2 (one periodic ghost each side)
+  int n_even_, n_odd_;      // rows k = 0, 2, ... and k = 1, 3, ...
+  int even0_, odd0_;        // first entry (a ghost) of the even rows' and the odd rows' block
   double omega_;
-  // Per colour, (n_x + 2) x width_ each (row k + 1, column m + 1 holds packed node m of
-  // row k; the pressures' outer rows are zero, their outer columns periodic ghosts), so
-  // that one offset addresses a node in every array: coefficients divided by a_p, and
-  // the pressures.
-  std::array<std::vector<double>, 2> ae_, aw_, an_, as_, b_, p_;
+  // Arrays of stride_ entries in one buffer, per colour: coefficients divided by a_p (zero
+  // outside the nodes), the pressures; then interior (1 at the nodes, 0 elsewhere: the
+  // sweeps also compute the ghosts, which the change must skip). In each, zeros up to
+  // even0_, the even rows k = 0, 2, ... (width_ entries each: packed node m in column
+  // m + 1, the outer columns its periodic ghosts), zeros up to odd0_, the odd rows, zeros.
+  // Every array and both blocks start on a 64-byte boundary (the sweep's aligned loads; the
+  // timing otherwise depends on where the allocator put each array, up to 25 % at 64x16),
+  // and stride_ keeps the arrays off one 4 KiB offset.
+  std::vector<double> storage_;
+  std::size_t origin_ = 0, stride_ = 0;  // storage_[origin_] is 64-byte aligned
+  std::vector<double> inv_;              // pack(): 1 / a_p of one row, natural order
 };
 
 }  // namespace whirl
