@@ -11,6 +11,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <chrono>
@@ -23,6 +24,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "bearing/bearing.h"
 #include "film/film_model.h"
 #include "transient/speed_profile.h"
 
@@ -69,16 +71,18 @@ class RunupProblem {
       return r;
     };
     mass_ = reduce(model.mass);
-    if (massless_mass > 0.0) {
-      for (int k : massless_rows()) mass_.coeffRef(k, k) += massless_mass;
-      mass_.makeCompressed();
-    }
     damping_ = reduce(model.damping);
     gyroscopic_ = reduce(model.gyroscopic);
     stiffness_ = reduce(model.stiffness);
     force_ = Eigen::VectorXd::Zero(model.num_positions);
     torque_ = Eigen::VectorXd::Zero(nr_);
+    // Tolerances from the physical mass: an artificial mass m on the massless DOFs would
+    // add modes near sqrt(k / m) and loosen every velocity tolerance like 1 / sqrt(m).
     setup_tolerances(atol, omega_ref);
+    if (massless_mass > 0.0) {
+      for (int k : massless_rows()) mass_.coeffRef(k, k) += massless_mass;
+      mass_.makeCompressed();
+    }
     setup_massless();
     build_jacobian_pattern();
   }
@@ -201,6 +205,7 @@ class RunupProblem {
           if (blk.damping[a][j] >= 0) values_[blk.damping[a][j]] += c.damping(a, j);
         }
         if (blk.ring_speed[a] >= 0) values_[blk.ring_speed[a]] += c.ring_speed(a);
+        if (blk.ring_angle[a] >= 0) values_[blk.ring_angle[a]] += c.ring_angle(a);
       }
     }
     if (z_.empty()) return;
@@ -280,7 +285,16 @@ class RunupProblem {
   // 458 kHz (200 times its top speed), lightly damped and kept ringing by the films, and
   // IDA resolved them with steps of ~7e-8 s (turbocharger at the start speed: 100000
   // steps for 0.057 s, the rotations' velocities limiting; with both scalings 12750 steps
-  // for 0.21 s, the ring speeds limiting).
+  // for 0.21 s, the ring speeds limiting). The DOFs a film acts on keep omega_ref: the film
+  // sees their velocities through its squeeze term, which a velocity error dv perturbs as
+  // much as a position error dv / Omega (film_velocity_step(), bearing.h). With the
+  // structure's frequency (2.9e6 rad/s on the turbocharger: 3e-3 m/s, a quarter of the
+  // film's Omega c / 2) a predictor within half the tolerance left the film's linear range:
+  // measured at t = 0.03 s, Newton's method from such a predictor stalled (rate ~1 with an
+  // exact Jacobian), the algebraic ring speeds following the velocity error by ~0.1 rad/s,
+  // seven times their tolerance; now it converges to 1e-5 of the tolerance in two steps.
+  // Over the first 0.2 s: convergence failures 1783 -> 1686, Jacobians 3620 -> 3171, CPU
+  // -8 %. (Most failures remain: sudden predictor errors of ~50 ring-speed tolerances.)
   void setup_tolerances(double atol, double omega_ref) {
     std::vector<double> shaft_x;
     for (const RotorNode& node : model_.rotor.nodes)
@@ -297,10 +311,18 @@ class RunupProblem {
           if (k >= 0) position_tolerance_(k) = atol / length;
         }
     velocity_tolerance_ = std::max(omega_ref, highest_natural_frequency()) * position_tolerance_;
+    for (const BearingPlacement& p : model_.bearings)
+      if (!p.bearing->clearances().empty())
+        for (int dof : p.dofs)
+          if (free_of_[dof] >= 0) velocity_tolerance_(free_of_[dof]) = omega_ref * position_tolerance_(free_of_[dof]);
   }
 
   // sqrt of the largest eigenvalue of K x = omega^2 M x over the DOFs with mass, the
-  // massless ones condensed statically where their stiffness block is invertible; rad/s.
+  // massless ones condensed statically: K_mm - K_mz K_zz^+ K_zm. K_zz is singular when a
+  // massless DOF has no structural stiffness of its own (a journal held by its film only);
+  // K symmetric positive semidefinite then has K_mz v = 0 for every null vector v of K_zz,
+  // so the pseudo-inverse condenses exactly (those DOFs carry no structural mode). Throws
+  // when K_mz does not vanish there (K not semidefinite: no static condensation exists).
   double highest_natural_frequency() const {
     const std::vector<int> z = massless_rows();
     std::vector<int> m;
@@ -316,8 +338,19 @@ class RunupProblem {
     };
     Eigen::MatrixXd k = block(kd, m, m);
     if (!z.empty()) {
-      const Eigen::FullPivLU<Eigen::MatrixXd> lu(block(kd, z, z));
-      if (lu.isInvertible()) k -= block(kd, m, z) * lu.solve(block(kd, z, m));
+      const Eigen::MatrixXd kzz = block(kd, z, z), kmz = block(kd, m, z);
+      const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(kzz);
+      if (cod.rank() < kzz.rows()) {
+        // Null vectors of K_zz: the last columns of Z^T in the decomposition K P = Q T Z.
+        const Eigen::MatrixXd null = cod.matrixZ().transpose().rightCols(kzz.rows() - cod.rank());
+        const double coupling = (kmz * null).cwiseAbs().maxCoeff();
+        if (coupling > 1e-9 * kd.cwiseAbs().maxCoeff())
+          throw std::runtime_error(fmt::format(
+              "run-up tolerances: the stiffness block of the {} massless DOFs is singular (rank {}) "
+              "and couples to the DOFs with mass there ({:.3g} against max |K| = {:.3g}); no static "
+              "condensation exists", z.size(), cod.rank(), coupling, kd.cwiseAbs().maxCoeff()));
+      }
+      k -= kmz * cod.solve(kmz.transpose());
     }
     const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(k, block(md, m, m), Eigen::EigenvaluesOnly);
     if (eig.info() != Eigen::Success)
@@ -328,15 +361,15 @@ class RunupProblem {
   // Which free DOFs are massless and which bearings act on them.
   void setup_massless() {
     z_ = massless_rows();
-    z_of_.assign(nf_, -1);
-    for (std::size_t a = 0; a < z_.size(); ++a) z_of_[z_[a]] = static_cast<int>(a);
+    std::vector<bool> is_z(nf_, false);
+    for (int k : z_) is_z[k] = true;
     on_massless_.assign(model_.bearings.size(), false);
     only_massless_.assign(model_.bearings.size(), false);
     for (std::size_t b = 0; b < model_.bearings.size(); ++b) {
       const BearingPlacement& p = model_.bearings[b];
       bool any = false, all = p.ring < 0;
       for (int dof : p.dofs) {
-        const bool z = free_of_[dof] >= 0 && z_of_[free_of_[dof]] >= 0;
+        const bool z = free_of_[dof] >= 0 && is_z[free_of_[dof]];
         any = any || z;
         all = all && (z || free_of_[dof] < 0);
       }
@@ -388,9 +421,9 @@ class RunupProblem {
   Eigen::VectorXd solve_massless_velocities(double t, const double* y) {
     const int nz = static_cast<int>(z_.size());
     // Without a film (linear bearings, structural terms) the balance is linear in v_Z.
-    velocity_step_ = std::isfinite(massless_clearance_)
-                         ? 1e-4 * massless_clearance_ * std::max(std::abs(state_.shaft_speed), 1.0)
-                         : velocity_tolerance_.maxCoeff();
+    const double velocity_step = std::isfinite(massless_clearance_)
+                                     ? film_velocity_step(massless_clearance_, state_.shaft_speed)
+                                     : velocity_tolerance_.maxCoeff();
     Eigen::VectorXd vz0(nz), tol(nz);
     for (int a = 0; a < nz; ++a) {
       vz0(a) = y[iv(z_[a])];
@@ -407,14 +440,15 @@ class RunupProblem {
     Eigen::VectorXd vz = vz0;
     Eigen::VectorXd g = massless_balance(vz, vz0, base_z);
     // dg/dv_Z by central differences, first with the velocity step of
-    // Bearing::coefficients (bearing.cc: relative to the film's squeeze scale c Omega, above
-    // the film solvers' noise); near eps -> 1 that step can exceed |w| and the slope is then
-    // an average over the kink of the force at w = 0: when no step of Newton's direction
-    // reduces the correction, the difference step shrinks. The previous call's matrix is
+    // Bearing::coefficients (film_velocity_step(), bearing.h: relative to the film's
+    // squeeze scale c Omega, above the film solvers' noise); near eps -> 1 that step can
+    // exceed |w| and the slope is then an average over the kink of the force at w = 0:
+    // when no step of Newton's direction reduces the correction, the difference step
+    // shrinks. The previous call's matrix is
     // kept for chord steps (the state moved by one IDA iterate since): from a good
     // predictor the balance then costs a film evaluation or two, as IDA's own iteration
     // did. Converged when the correction is below 1e-2 of IDA's tolerance.
-    double step = velocity_step_;
+    double step = velocity_step;
     Eigen::MatrixXd& a = massless_jacobian_;
     const auto differentiate = [&] {
       a.resize(nz, nz);
@@ -487,7 +521,7 @@ class RunupProblem {
         current = false;  // the slope was taken at the previous iterate
         continue;
       }
-      if (step < kMasslessMinStep * velocity_step_) {
+      if (step < kMasslessMinStep * velocity_step) {
         a.resize(0, 0);
         throw RecoverableStepError(fmt::format(
             "no solution of the massless DOFs' force balance near the predictor at t = {:.6g} s", t));
@@ -508,6 +542,7 @@ class RunupProblem {
     long stiffness[kMaxOut][kMaxBearingPositions];
     long damping[kMaxOut][kMaxBearingPositions];
     long ring_speed[kMaxOut];
+    long ring_angle[kMaxOut];  // -1 also when the loads do not depend on the ring angle
   };
 
   void build_jacobian_pattern() {
@@ -550,6 +585,7 @@ class RunupProblem {
           zero.emplace_back(row, iv(free_of_[dof]), 0.0);
         }
         if (p.ring >= 0) zero.emplace_back(row, iw(p.ring), 0.0);
+        if (p.ring >= 0 && p.bearing->loads_depend_on_ring_angle()) zero.emplace_back(row, ith(p.ring), 0.0);
       }
     }
     Triplets all = zero;
@@ -610,6 +646,7 @@ class RunupProblem {
           blk.damping[a][j] = k < 0 ? -1 : position(row, iv(k));
         }
         blk.ring_speed[a] = p.ring >= 0 ? position(row, iw(p.ring)) : -1;
+        blk.ring_angle[a] = p.ring >= 0 && p.bearing->loads_depend_on_ring_angle() ? position(row, ith(p.ring)) : -1;
       }
       blocks_.push_back(blk);
     }
@@ -631,15 +668,15 @@ class RunupProblem {
   std::vector<BearingBlock> blocks_;
   double rtol_ = 0.0;
   Eigen::VectorXd position_tolerance_, velocity_tolerance_;  // absolute, per free DOF
-  // Massless DOFs (free indices), their index by free DOF (-1), bearings acting on them and
-  // bearings acting on nothing else; (D)_ZZ, (G)_ZZ; the columns of their Jacobian rows,
-  // the positions of those entries in values_ (row-major) and of v_Z among the columns.
-  std::vector<int> z_, z_of_;
+  // Massless DOFs (free indices), bearings acting on them and bearings acting on nothing
+  // else; (D)_ZZ, (G)_ZZ; the columns of their Jacobian rows, the positions of those
+  // entries in values_ (row-major) and of v_Z among the columns.
+  std::vector<int> z_;
   std::vector<bool> on_massless_, only_massless_;
   Eigen::MatrixXd structural_zz_damping_, structural_zz_gyroscopic_;
   std::vector<int> z_columns_, z_velocity_column_;
   std::vector<long> z_entries_;
-  double massless_clearance_ = 0.0, velocity_step_ = 0.0;  // smallest film clearance, m; m/s
+  double massless_clearance_ = 0.0;  // smallest film clearance on the massless DOFs, m
   Eigen::MatrixXd massless_jacobian_;  // dg/dv_Z of the last solve (empty: none)
   long massless_iterations_ = 0;
 };

@@ -11,8 +11,9 @@
 // balance by a nested damped Newton iteration (runup.cc says why), so IDA never iterates
 // on the film's strongly nonlinear velocity dependence itself. The shaft speed follows the
 // [runup] profile; the unbalance phase is its integral. The Jacobian is the analytic
-// structural part plus each bearing's finite-difference coefficients on its own DOFs
-// (massless rows: premultiplied by the inverse of their velocity block), in a dense matrix
+// structural part plus each bearing's finite-difference coefficients on its own DOFs, its
+// ring speed and (a profiled ring) its ring angle (massless rows: premultiplied by the
+// inverse of their velocity block), in a dense matrix
 // (small systems) or a sparse one factorized by KLU. Absolute tolerances per DOF kind:
 // runup.cc, setup_tolerances().
 #pragma once

@@ -1,4 +1,5 @@
-// The bearing factory and the finite-difference default of Bearing::coefficients().
+// The bearing factory, the finite-difference default of Bearing::coefficients() and its
+// film step rule.
 #include "bearing/bearing.h"
 
 #include <fmt/format.h>
@@ -45,10 +46,9 @@ BearingCoefficients Bearing::coefficients(const BearingInput& in, BearingWorkspa
   // Central differences: truncation ~ (h/c)^2 = 1e-8 of the force's scale, roundoff
   // ~ eps / 1e-4 ~ 1e-12 (closed forms) or the film solver's tolerance / 1e-4; both far
   // below the accuracy that eigenvalues need, also at eccentricity ratios up to ~0.9.
-  const double h = 1e-4 * *std::min_element(c.begin(), c.end());
-  // The squeeze term e'/c balances the wedge term Omega e/c at e' = Omega e: the same
-  // relative perturbation of the film needs a velocity step h * Omega.
-  const double hv = h * std::max(std::abs(in.shaft_speed), 1.0);
+  const double c_min = *std::min_element(c.begin(), c.end());
+  const double h = film_position_step(c_min);
+  const double hv = film_velocity_step(c_min, in.shaft_speed);
   // Film loads are linear in the surface speeds (up to cavitation): a relative step.
   const double hs = 1e-4 * std::max({std::abs(in.shaft_speed), std::abs(in.ring_speed), 1.0});
   // A profile of n lobes on the ring varies as cos(n theta): truncation ~ (n 1e-4)^2.
@@ -77,6 +77,12 @@ BearingCoefficients Bearing::coefficients(const BearingInput& in, BearingWorkspa
                        : Eigen::VectorXd::Zero(n_out);
   }
   return k;
+}
+
+double film_position_step(double clearance) { return 1e-4 * clearance; }
+
+double film_velocity_step(double clearance, double shaft_speed) {
+  return film_position_step(clearance) * std::max(std::abs(shaft_speed), 1.0);
 }
 
 std::unique_ptr<Bearing> make_bearing(const BearingSpec& spec) {

@@ -81,4 +81,12 @@ class Bearing {
 
 std::unique_ptr<Bearing> make_bearing(const BearingSpec& spec);
 
+// Finite-difference steps for film loads, shared by Bearing::coefficients() and the
+// run-up's force balance of massless DOFs: a position step of 1e-4 of the clearance c, and
+// the velocity step that perturbs the film as much: the squeeze term e'/c balances the
+// wedge term Omega e/c at e' = Omega e, so the velocity step is the position step times
+// the shaft speed Omega (rad/s; at least 1 rad/s, which keeps it defined at rest).
+double film_position_step(double clearance);
+double film_velocity_step(double clearance, double shaft_speed);
+
 }  // namespace whirl

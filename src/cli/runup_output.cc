@@ -56,6 +56,7 @@ nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analys
         {"error_test_failures", s.error_test_failures},
         {"nonlinear_iterations", s.nonlinear_iterations},
         {"nonlinear_convergence_failures", s.nonlinear_convergence_failures},
+        {"massless_iterations", s.massless_iterations},
         {"unknowns", s.unknowns},
         {"linear_solver", s.sparse ? "klu" : "dense"}}},
       {"wall_time_s", result.wall_time_s},
