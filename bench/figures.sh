@@ -2,10 +2,14 @@
 # Prints the performance figures the README reports, as a Markdown table, from the Google
 # Benchmark executables and timed `whirl` runs of the shipped cases.
 #
-# Usage: bench/figures.sh [BUILD_DIR]     (default: build; configured with WHIRL_BUILD_BENCH=ON)
-# Takes about 10 minutes on 2 cores. Run it on an otherwise idle machine.
+# Usage: bench/figures.sh [--long] [BUILD_DIR]   (default: build; configured with WHIRL_BUILD_BENCH=ON)
+# Takes about 10 minutes on 2 cores; --long adds the full-length run-ups of issue #4 (the
+# Laval rotor's 12 s with Reynolds films and the turbocharger's 10 s: about 20 minutes more).
+# Run it on an otherwise idle machine.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+long=false
+if [[ ${1:-} == --long ]]; then long=true; shift; fi
 build=${1:-$root/build}
 whirl=$build/src/cli/whirl
 [[ -x $whirl && -x $build/bench/reynolds_bench ]] || {
@@ -63,3 +67,21 @@ row "run-up, Laval, Reynolds 48x12 smooth, 0-4.2 s (through the onset)" \
   "$(wall "$whirl" runup "$laval" --quiet --set runup.duration=4.2)"
 row "verify, Laval (CI settings: 23 speeds, run-up to 4.2 s)" \
   "$(wall "$whirl" verify "$laval" --quiet --set 'campbell.speeds={from=50,to=600,count=23}' --set runup.duration=4.2)"
+if $long; then
+  # Wall seconds of one run-up, with its status, steps and error-test failures (its JSON).
+  runup_cost() {
+    local start ms
+    start=$(date +%s%N)
+    "$whirl" runup "$@" --quiet --json > "$work/runup.json" 2>/dev/null || true
+    ms=$((($(date +%s%N) - start) / 1000000))
+    python3 -c 'import json, sys
+d = json.load(open(sys.argv[1])); s = d["statistics"]
+print("%s to %g s, %.0f s wall, %d steps, %d error-test failures" % (d["status"],
+      d["end_time_s"], int(sys.argv[2]) / 1000, s["steps"], s["error_test_failures"]))' \
+      "$work/runup.json" "$ms"
+  }
+  row "run-up, Laval, Reynolds 48x12 gap grid smooth, 0-12 s (the whole ramp)" \
+    "$(runup_cost "$laval" --set runup.duration=12)"
+  row "run-up, turbocharger, 4 Reynolds films, 0-10 s (20 000 -> 130 000 rpm)" \
+    "$(runup_cost "$turbo")"
+fi

@@ -114,11 +114,14 @@ void write_spectrogram(const CommandContext& context, const RunupResult& result,
                                 amplitude_max, j ? "orange" : "green", gnuplot_quote(rings[j]));
   }
   std::string marks = extra_marks;
-  for (const WhirlEvent& e : analysis.events)
-    marks += fmt::format("set label {} at {},{},{} front point pt 7 ps 1.5 lc rgb 'red' tc rgb 'white' offset 1,1\n",
+  // Label texts climb in three rows, so that events close in speed stay readable.
+  for (size_t i = 0; i < analysis.events.size(); ++i) {
+    const WhirlEvent& e = analysis.events[i];
+    marks += fmt::format("set label {} at {},{},{} front point pt 7 ps 1.5 lc rgb 'red' tc rgb 'white' offset 1,{}\n",
                          gnuplot_quote(fmt::format("{} {:.4g} Hz at {:.4g} Hz", to_string(e.kind),
                                                    e.frequency_hz, e.speed_hz)),
-                         e.speed_hz, e.frequency_hz, amplitude_max);
+                         e.speed_hz, e.frequency_hz, amplitude_max, 1 + 1.5 * (i % 3));
+  }
   const std::string body = fmt::format(R"(set title {}
 set xlabel 'shaft speed [Hz]'
 set ylabel 'frequency [Hz]'
