@@ -494,6 +494,28 @@ TEST(CaseReader, UnknownEnumListsTheValidNames) {
                      "\"short\", \"long\", \"reynolds\" (did you mean \"reynolds\"?)");
 }
 
+// The gap-following phi grid (docs/case-format.md): uniform by default, from the file or
+// --set, a misspelt name lists the valid ones, and supply zones refuse it.
+TEST(CaseReader, PhiGridKey) {
+  const std::string reynolds = kSmall + "model = \"reynolds\"\n";
+  EXPECT_EQ(read_case_string(reynolds, "case.toml", {}).bearings[0].film.phi_grid,
+            PhiGridKind::kUniform);
+  EXPECT_EQ(read_case_string(reynolds + "phi_grid = \"gap\"\n", "case.toml", {})
+                .bearings[0].film.phi_grid,
+            PhiGridKind::kGap);
+  EXPECT_EQ(read_case_string(reynolds, "case.toml", {"bearings.0.film.phi_grid=\"gap\""})
+                .bearings[0].film.phi_grid,
+            PhiGridKind::kGap);
+  expect_one_problem(problems_of(reynolds + "phi_grid = \"gapp\"\n"),
+                     "case.toml:23:12: bearings[0].film.phi_grid = \"gapp\"; expected one of "
+                     "\"uniform\", \"gap\" (did you mean \"gap\"?)");
+  expect_one_problem(problems_of(reynolds +
+                                 "phi_grid = \"gap\"\n[[bearings.film.supply]]\n"
+                                 "phi_deg = [-20, 20]\npressure = \"2 bar\"\n"),
+                     "case.toml:23:12: bearings[0].film.phi_grid = \"gap\"; expected \"uniform\" "
+                     "for a film with supply zones (bearings[0].film.supply has 1)");
+}
+
 TEST(CaseReader, NodeThatDoesNotExistListsNearestNodes) {
   expect_one_problem(problems_of(replaced(kSmall, "at = \"journal\"", "at = \"jornal\"")),
                      "case.toml:15:6: bearings[0].at = \"jornal\"; expected a node name or an x "

@@ -2,7 +2,7 @@
 // form phi - theta = 2 atan(k tan((xi - theta)/2)) and Sommerfeld's k = sqrt((1-eps)/(1+eps))
 // (Hamrock, Schmid & Jacobson, "Fundamentals of Fluid Film Lubrication", 2nd ed., 2004,
 // Ch. 10), its bound, periodicity and smoothness at e = 0, the M-matrix and symmetry of
-// the mapped stencil, and the case key phi_grid with its input errors.
+// the mapped stencil (the case key phi_grid: case_reader_test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +14,6 @@
 #include "film/film_geometry.h"
 #include "film/reynolds_film.h"
 #include "film/reynolds_grid.h"
-#include "io/case_reader.h"
 
 namespace whirl {
 namespace {
@@ -186,56 +185,6 @@ TEST(FilmReynoldsGapMap, RefusesSupplyZones) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("phi_grid = gap"), std::string::npos) << e.what();
   }
-}
-
-const std::string kCase = R"([rotor]
-[[rotor.nodes]]
-name = "journal"
-x = 0.0
-mass = 0.5
-[[bearings]]
-name = "left"
-at = "journal"
-type = "journal"
-[bearings.film]
-radius = "9 mm"
-length = "10 mm"
-clearance = "32 um"
-viscosity = "6.4 mPa s"
-model = "reynolds"
-)";
-
-std::vector<std::string> problems_of(const std::string& text) {
-  try {
-    read_case_string(text, "case.toml", {});
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
-}
-
-TEST(FilmReynoldsGapMap, CaseKey) {
-  EXPECT_EQ(read_case_string(kCase, "case.toml", {}).bearings[0].film.phi_grid,
-            PhiGridKind::kUniform);
-  EXPECT_EQ(read_case_string(kCase + "phi_grid = \"gap\"\n", "case.toml", {})
-                .bearings[0].film.phi_grid,
-            PhiGridKind::kGap);
-  EXPECT_EQ(read_case_string(kCase, "case.toml", {"bearings.0.film.phi_grid=\"gap\""})
-                .bearings[0].film.phi_grid,
-            PhiGridKind::kGap);
-  const auto bad = problems_of(kCase + "phi_grid = \"gapp\"\n");
-  ASSERT_EQ(bad.size(), 1u) << ::testing::PrintToString(bad);
-  EXPECT_EQ(bad[0],
-            "case.toml:16:12: bearings[0].film.phi_grid = \"gapp\"; expected one of "
-            "\"uniform\", \"gap\" (did you mean \"gap\"?)");
-  const auto zones = problems_of(kCase +
-                                 "phi_grid = \"gap\"\n[[bearings.film.supply]]\n"
-                                 "phi_deg = [-20, 20]\npressure = \"2 bar\"\n");
-  ASSERT_EQ(zones.size(), 1u) << ::testing::PrintToString(zones);
-  EXPECT_EQ(zones[0],
-            "case.toml:16:12: bearings[0].film.phi_grid = \"gap\"; expected \"uniform\" for a "
-            "film with supply zones (bearings[0].film.supply has 1)");
 }
 
 }  // namespace
