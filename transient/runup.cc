@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <fmt/format.h>
 #include <limits>
@@ -241,6 +242,8 @@ class RunupProblem {
   }
 
   long massless_iterations() const { return massless_iterations_; }
+  long massless_balances() const { return massless_balances_; }
+  long massless_jacobians() const { return massless_jacobians_; }
 
   const SparseMatrix& jacobian_pattern() const { return pattern_; }
   const std::vector<double>& jacobian_values() const { return values_; }
@@ -433,6 +436,83 @@ class RunupProblem {
       else
         it->push_back(j);
     }
+    film_journals_.clear();
+    for (std::size_t b = 0; b < model_.bearings.size(); ++b) {
+      const BearingPlacement& p = model_.bearings[b];
+      if (!on_massless_[b] || p.bearing->clearances().empty()) continue;
+      const auto z_index = [&](int dof) { return free_of_[dof] >= 0 ? z_of[free_of_[dof]] : -1; };
+      FilmJournal j{z_index(p.dofs[0]), z_index(p.dofs[1]), -1, -1};
+      if (j.y < 0 || j.z < 0) continue;
+      if (p.ring >= 0) {
+        j.ring_y = free_of_[p.dofs[2]];
+        j.ring_z = free_of_[p.dofs[3]];
+      }
+      film_journals_.push_back(j);
+    }
+  }
+
+  // The eccentricity angle of every film journal at y.
+  std::vector<double> journal_angles(const double* y) const {
+    std::vector<double> out;
+    out.reserve(film_journals_.size());
+    for (const FilmJournal& j : film_journals_) {
+      double ey = y[iq(z_[j.y])], ez = y[iq(z_[j.z])];
+      if (j.ring_y >= 0) ey -= y[iq(j.ring_y)];
+      if (j.ring_z >= 0) ez -= y[iq(j.ring_z)];
+      out.push_back(std::atan2(ez, ey));
+    }
+    return out;
+  }
+
+  // v with each film journal's (y, z) turned by angle[j] (the other entries as they are).
+  Eigen::VectorXd turned(Eigen::VectorXd v, const std::vector<double>& angle) const {
+    for (std::size_t k = 0; k < film_journals_.size(); ++k) {
+      const double c = std::cos(angle[k]), s = std::sin(angle[k]);
+      const int iy = film_journals_[k].y, iz = film_journals_[k].z;
+      const double vy = v(iy), vz = v(iz);
+      v(iy) = c * vy - s * vz;
+      v(iz) = s * vy + c * vz;
+    }
+    return v;
+  }
+
+  // The start of the force balance at (t, y). In a journal's eccentricity frame its film
+  // sees the same loads when the whole state turns (a circular film), and in a whirl orbit
+  // the velocity's radial and tangential parts change slowly while its y and z turn at the
+  // whirl frequency. So a later iterate at the same time starts from the last solution
+  // turned with the eccentricity, and a new time (IDA's predictor) from the quadratic
+  // extrapolation of the last three times' solutions in the journals' frames. IDA's own
+  // predicted v_Z extrapolates its iterates, which leave the balance by up to its Newton
+  // tolerance (about 1e2 of the nested one), to order 5: 1e2 to 1e4 nested tolerances off
+  // in the Laval rotor's oil whip, where the film's slope changes several-fold over 1e3 of
+  // them (a few 1e-4 m/s, the size of w). Measured over 12 s with the slope turned: 2.7 M
+  // balances instead of 3.0 M with Reynolds films, 1.4 M instead of 2.1 M with short films
+  // (started from IDA's v_Z, the short-film run failed at 4.83 s once the rate test of
+  // solve_massless_velocities() was in). Extrapolated in y and z (which turn by ~0.1 rad
+  // per step) or to higher order (the iterates' noise), the start was worse than IDA's.
+  // Only solutions at accepted times enter: a retry at an earlier time drops the later ones.
+  Eigen::VectorXd massless_start(double t, const Eigen::VectorXd& vz0, const std::vector<double>& angles) {
+    if (last_solution_.v.size() == 0) return vz0;
+    std::vector<double> back(angles.size());
+    if (t == last_solution_.t) {
+      for (std::size_t k = 0; k < angles.size(); ++k) back[k] = angles[k] - last_solution_.angles[k];
+      return turned(last_solution_.v, back);
+    }
+    if (last_solution_.t < t) {
+      for (std::size_t k = 0; k < angles.size(); ++k) back[k] = -last_solution_.angles[k];
+      solutions_.push_back({last_solution_.t, turned(last_solution_.v, back), {}});
+      if (solutions_.size() > 3) solutions_.pop_front();
+    }
+    while (!solutions_.empty() && solutions_.back().t >= t) solutions_.pop_back();
+    if (solutions_.size() < 3) return vz0;
+    Eigen::VectorXd frame = Eigen::VectorXd::Zero(vz0.size());
+    for (std::size_t i = 0; i < 3; ++i) {
+      double weight = 1.0;  // Lagrange basis polynomial i at t
+      for (std::size_t j = 0; j < 3; ++j)
+        if (j != i) weight *= (t - solutions_[j].t) / (solutions_[i].t - solutions_[j].t);
+      frame += weight * solutions_[i].v;
+    }
+    return turned(frame, angles);
   }
 
   // g(v_Z): the massless rows of M v' + (D + Omega G) v + K q - F (M_Z = 0) at state_ with
@@ -440,6 +520,7 @@ class RunupProblem {
   // without the bearing loads.
   Eigen::VectorXd massless_balance(const Eigen::VectorXd& vz, const Eigen::VectorXd& vz0,
                                    const Eigen::VectorXd& base_z) {
+    ++massless_balances_;
     for (std::size_t a = 0; a < z_.size(); ++a) state_.v(free_[z_[a]]) = vz(a);
     massless_force_.setZero(model_.num_positions);
     massless_torque_.setZero(nr_);
@@ -482,7 +563,8 @@ class RunupProblem {
     for (int a = 0; a < nz; ++a) base_z(a) = structural(z_[a]) - external_(free_[z_[a]]);
 
     const auto weighted = [&](const Eigen::VectorXd& dv) { return (dv.array() / tol.array()).abs().maxCoeff(); };
-    Eigen::VectorXd vz = vz0;
+    const std::vector<double> angles = journal_angles(y);
+    Eigen::VectorXd vz = massless_start(t, vz0, angles);
     Eigen::VectorXd g = massless_balance(vz, vz0, base_z);
     // dg/dv_Z by central differences, first with the velocity step of
     // Bearing::coefficients (film_velocity_step(), bearing.h: relative to the film's
@@ -497,7 +579,10 @@ class RunupProblem {
     Eigen::MatrixXd& a = massless_jacobian_;
     // Columns of one colour share no row (massless_colours_), so one pair of balances
     // differentiates them all: the Laval rotor's two journals at the cost of one.
+    double previous_size = 0.0;  // of the last correction since the slope was taken
     const auto differentiate = [&] {
+      ++massless_jacobians_;
+      previous_size = 0.0;
       a.setZero(nz, nz);
       for (const std::vector<int>& colour : massless_colours_) {
         Eigen::VectorXd plus = vz, minus = vz;
@@ -531,16 +616,49 @@ class RunupProblem {
     // current: a is the slope at vz (else the previous call's or the previous iterate's,
     // used for chord steps while they contract).
     bool current = a.rows() != nz;
-    if (current) differentiate();
+    if (current) {
+      differentiate();
+    } else {
+      // The carried slope follows its film journals' frames (massless_start()): each
+      // journal's block turns with its eccentricity (exactly so for a circular film; for a
+      // lobed one a first guess, which the secant updates and the contraction test below
+      // correct). In the oil whip the film's damping is strongly anisotropic (full-film
+      // short-bearing theory: C_rr / C_tt = (1 + 2 eps^2) / (1 - eps^2), 150 at eps 0.99),
+      // so a slope left in the y, z frame of a step ~0.03 rad earlier missed the tangential
+      // part several times over, and the chord steps failed: the Laval run with Reynolds films took 44k
+      // difference Jacobians over its first 6 s, 19k with the blocks turned (12 s with
+      // short films: 300k and 38k; 3.5 M balances and 2.1 M).
+      for (std::size_t k = 0; k < film_journals_.size(); ++k) {
+        const double turn = angles[k] - jacobian_angles_[k], c = std::cos(turn), s = std::sin(turn);
+        const int iy = film_journals_[k].y, iz = film_journals_[k].z;
+        Eigen::Matrix2d r, block;
+        r << c, -s, s, c;
+        block << a(iy, iy), a(iy, iz), a(iz, iy), a(iz, iz);
+        block = r * block * r.transpose();
+        a(iy, iy) = block(0, 0);
+        a(iy, iz) = block(0, 1);
+        a(iz, iy) = block(1, 0);
+        a(iz, iz) = block(1, 1);
+      }
+    }
+    jacobian_angles_ = angles;
     for (int it = 0; it < kMasslessMaxIterations; ++it) {
       ++massless_iterations_;
       const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
       const Eigen::VectorXd dv = -lu.solve(g);
       const double size = weighted(dv);
       const bool solvable = lu.isInvertible() && std::isfinite(size);
-      if (solvable && size <= 1.0) {
+      // Converged when vz + dv is within the tolerance of the solution: for iterations
+      // contracting at rate rho (the last two corrections' ratio, when below 1/2) that
+      // distance is about rho / (1 - rho) |dv| (the a-posteriori bound of a contraction, as
+      // in IDA's own test), else |dv| itself.
+      const double rate = previous_size > 0.0 ? size / previous_size : 1.0;
+      const double distance = rate < 0.5 ? size * rate / (1.0 - rate) : size;
+      previous_size = size;
+      if (solvable && distance <= 1.0) {
         vz += dv;
         for (int b = 0; b < nz; ++b) state_.v(free_[z_[b]]) = vz(b);
+        last_solution_ = {t, vz, angles};
         return vz;
       }
       if (!current) {
@@ -748,9 +866,26 @@ class RunupProblem {
   std::vector<long> z_entries_;
   double massless_clearance_ = 0.0;  // smallest film clearance on the massless DOFs, m
   Eigen::MatrixXd massless_jacobian_;  // dg/dv_Z of the last solve (empty: none)
+  std::vector<double> jacobian_angles_;  // the film journals' angles it was taken at
+  // A massless journal in a film: its y and z among z_, the free indices of the ring's y
+  // and z (-1: none; the film's eccentricity is journal minus ring).
+  struct FilmJournal {
+    int y, z, ring_y, ring_z;
+  };
+  std::vector<FilmJournal> film_journals_;
+  // Solutions of the force balance for massless_start(): the last one (velocities, and
+  // the journals' angles at its y), and those of the last accepted times in the journals'
+  // frames.
+  struct MasslessSolution {
+    double t = 0.0;
+    Eigen::VectorXd v;
+    std::vector<double> angles;
+  };
+  MasslessSolution last_solution_;
+  std::deque<MasslessSolution> solutions_;
   Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> massless_pattern_;  // nonzeros of dg/dv_Z
   std::vector<std::vector<int>> massless_colours_;  // columns differentiated together
-  long massless_iterations_ = 0;
+  long massless_iterations_ = 0, massless_balances_ = 0, massless_jacobians_ = 0;
 };
 
 // What the SUNDIALS callbacks share with the driver.
@@ -1097,6 +1232,8 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
   IDAGetLastOrder(sun.ida, &st.last_order);
   IDAGetLastStep(sun.ida, &st.last_step);
   st.massless_iterations = problem.massless_iterations();
+  st.massless_balances = problem.massless_balances();
+  st.massless_jacobians = problem.massless_jacobians();
   st.velocity_tolerance_frequency = problem.velocity_tolerance_frequency();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

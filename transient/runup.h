@@ -74,6 +74,8 @@ struct RunupStatistics {
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;
   long massless_iterations = 0;  // Newton steps of the massless DOFs' force balance
+  long massless_balances = 0;    // its evaluations (each evaluates the bearings on them once)
+  long massless_jacobians = 0;   // its difference Jacobians (a few balances each)
   // omega_v of the velocity tolerances (runup.cc, setup_tolerances()): max(top shaft speed,
   // highest natural frequency of the undamped structure with the massless DOFs condensed,
   // without RunupOptions::massless_mass), rad/s; the non-film DOFs' velocity tolerance is

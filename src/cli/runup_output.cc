@@ -57,6 +57,8 @@ nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analys
         {"nonlinear_iterations", s.nonlinear_iterations},
         {"nonlinear_convergence_failures", s.nonlinear_convergence_failures},
         {"massless_iterations", s.massless_iterations},
+        {"massless_balances", s.massless_balances},
+        {"massless_jacobians", s.massless_jacobians},
         {"velocity_tolerance_frequency_rad_s", s.velocity_tolerance_frequency},
         {"unknowns", s.unknowns},
         {"linear_solver", s.sparse ? "klu" : "dense"}}},

@@ -68,6 +68,48 @@ class ClosingBearing final : public Bearing {
   double closing_speed_;
 };
 
+// The same rotor in the paper's short films (support/laval_case.h), run up along the
+// paper's cosine ramp (eq. A1) from Hz to Hz, holding until hold and ramping until ramp_end
+// (s); extra: more [runup] keys.
+struct CosineRunup {
+  double from, to, hold, ramp_end, duration, sample_rate;
+  std::string extra;
+};
+Model laval_in_films(const CosineRunup& r) {
+  const std::string runup = fmt::format(
+      "profile = \"cosine\"\nspeed_start = {}\nspeed_end = {}\nhold = {}\nramp_end = {}\n"
+      "duration = {}\nsample_rate = {}\n{}",
+      r.from, r.to, r.hold, r.ramp_end, r.duration, r.sample_rate, r.extra);
+  return build_model(test::laval_case({.name = "laval-films", .runup = runup}));
+}
+
+// The DAE's journal_left.y (a) against the ODE's with every massless DOF given mass (b) and
+// 2 mass (c): the ODE differs from the DAE by the journals' inertia, to first order in the
+// mass, so the DAE is the limit m -> 0 when the Richardson extrapolation 2 b - c to m = 0
+// meets it far closer than b does. Returns max |2 b - c - a| and max |b - a|.
+struct MasslessLimit {
+  double extrapolated = 0.0, effect = 0.0;
+};
+MasslessLimit massless_limit(const Model& model, double mass) {
+  RunupOptions o;
+  o.quiet = true;
+  const auto journal_y = [&](double m) {
+    o.massless_mass = m;
+    const RunupResult r = run_runup(model, o);
+    EXPECT_EQ(r.status, RunupStatus::kCompleted) << r.message;
+    return r.recording.column("journal_left.y");
+  };
+  const auto a = journal_y(0.0), b = journal_y(mass), c = journal_y(2.0 * mass);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.size(), c.size());
+  MasslessLimit out;
+  for (std::size_t i = 0; i < std::min({a.size(), b.size(), c.size()}); ++i) {
+    out.extrapolated = std::max(out.extrapolated, std::abs(2.0 * b[i] - c[i] - a[i]));
+    out.effect = std::max(out.effect, std::abs(b[i] - a[i]));
+  }
+  return out;
+}
+
 std::vector<std::string> lines_of(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -172,29 +214,13 @@ TEST(Runup, DenseAndKluSolversAgree) {
 
 TEST(Runup, MasslessMassGivesAnOdeWithTheSameSolution) {
   const Model model = laval({"runup.rtol=1e-9", "runup.atol=1e-13"});
+  // 1e-5 kg on each journal DOF moves its 1e-5 m orbit by 1.0e-10 m. The tight tolerances
+  // keep the integration errors (~1e-12 m) below the 1e-11 m asked.
+  const MasslessLimit limit = massless_limit(model, 1e-5);
+  EXPECT_LT(limit.extrapolated, 1e-11);
+  EXPECT_GT(limit.effect, 5e-11);  // the mass is felt: the test above is not vacuous
   RunupOptions o;
   o.quiet = true;
-  const RunupResult dae = run_runup(model, o);
-  const auto journal_y = [&](double mass) {
-    o.massless_mass = mass;  // kg on each journal DOF
-    const RunupResult ode = run_runup(model, o);
-    EXPECT_EQ(ode.status, RunupStatus::kCompleted) << ode.message;
-    return ode.recording.column("journal_left.y");
-  };
-  const auto a = dae.recording.column("journal_left.y"), b = journal_y(1e-5), c = journal_y(2e-5);
-  ASSERT_EQ(a.size(), b.size());
-  ASSERT_EQ(a.size(), c.size());
-  // The ODE differs from the DAE by the journals' inertia, to first order in the mass
-  // (1.0e-10 m per 1e-5 kg here on a 1e-5 m orbit): the DAE is its limit m -> 0 when
-  // doubling the mass doubles the difference, i.e. the Richardson extrapolation
-  // 2 b - c to m = 0 meets the DAE far closer than either. The tight tolerances keep the
-  // integration errors (~1e-12 m) below the 1e-11 m asked.
-  double largest = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    largest = std::max(largest, std::abs(b[i] - a[i]));
-    EXPECT_NEAR(2.0 * b[i] - c[i], a[i], 1e-11);
-  }
-  EXPECT_GT(largest, 5e-11);  // the mass is felt: the test above is not vacuous
   o.massless_mass = -1.0;
   EXPECT_THROW(run_runup(model, o), std::invalid_argument);
 }
@@ -217,6 +243,41 @@ TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
   // Solves: one per residual and per Jacobian evaluation, and IDACalcIC's few.
   const long solves = st.residual_evaluations + st.jacobian_evaluations;
   EXPECT_LE(st.massless_iterations, 2 * solves + 50) << solves;
+}
+
+// The Laval rotor in the paper's short films, through the onset into the oil whip (the
+// cosine run-up of cases/laval_circular.toml to 6 s): the journals whirl at eps up to
+// 0.99, where the film's damping is strongly anisotropic and turns with the eccentricity.
+// The force balance's carried slope, turned with each journal, and its start, extrapolated
+// in the journals' frames, keep it to a couple of film evaluations per residual (runup.cc,
+// massless_start()). Measured: 0.010 difference Jacobians per balance and 1.74 balances per
+// residual; with the slope left unturned 0.075 and 2.72; started from IDA's predicted
+// velocities 0.049 and 3.9 (and the run failed at 4.83 s).
+TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
+  const Model model = laval_in_films({100.0, 2100.0, 2.0, 12.0, 6.0, 10000.0, ""});
+  RunupOptions o;
+  o.quiet = true;
+  o.record = false;
+  const RunupResult r = run_runup(model, o);
+  ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
+  const RunupStatistics& st = r.statistics;
+  const double calls = static_cast<double>(st.residual_evaluations + st.jacobian_evaluations);
+  EXPECT_LT(st.massless_jacobians, 0.03 * st.massless_balances) << st.massless_balances;
+  EXPECT_LT(st.massless_balances, 2.2 * calls) << calls;
+  EXPECT_GE(st.massless_balances, st.massless_iterations);  // one or more per Newton step
+}
+
+// The same limit in short films below the onset, where the force balance is nonlinear and
+// solved iteratively (unlike the linear bearings above), so the DAE's journals are only as
+// good as the balance's solutions. 1e-4 kg moves the orbit by 2.4e-10 m (1e-5 kg: IDA's
+// consistent start fails on the stiff journal-film mode); the tight tolerances keep the
+// integration's own errors below the 1e-12 m asked (6e-13 m here; 7e-12 m at rtol 1e-9,
+// atol 1e-13, with or without massless_start() and the rate test).
+TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
+  const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, "rtol = 1e-10\natol = 1e-14\n"});
+  const MasslessLimit limit = massless_limit(model, 1e-4);
+  EXPECT_LT(limit.extrapolated, 1e-12) << "effect of the mass " << limit.effect;
+  EXPECT_GT(limit.effect, 1e-10);  // the mass is felt: the test above is not vacuous
 }
 
 TEST(Runup, SupportedNodeStaysFixed) {
