@@ -442,7 +442,9 @@ class RunupProblem {
       if (!on_massless_[b] || p.bearing->clearances().empty()) continue;
       const auto z_index = [&](int dof) { return free_of_[dof] >= 0 ? z_of[free_of_[dof]] : -1; };
       FilmJournal j{z_index(p.dofs[0]), z_index(p.dofs[1]), -1, -1};
-      if (j.y < 0 || j.z < 0) continue;
+      const bool known = std::any_of(film_journals_.begin(), film_journals_.end(),
+                                     [&](const FilmJournal& f) { return f.y == j.y; });
+      if (j.y < 0 || j.z < 0 || known) continue;  // a journal in two films turns once
       if (p.ring >= 0) {
         j.ring_y = free_of_[p.dofs[2]];
         j.ring_z = free_of_[p.dofs[3]];
@@ -498,7 +500,8 @@ class RunupProblem {
       for (std::size_t k = 0; k < angles.size(); ++k) back[k] = angles[k] - last_solution_.angles[k];
       return turned(last_solution_.v, back);
     }
-    if (last_solution_.t < t) {
+    // (A call that failed left last_solution_ as it was, possibly already pushed.)
+    if (last_solution_.t < t && (solutions_.empty() || solutions_.back().t < last_solution_.t)) {
       for (std::size_t k = 0; k < angles.size(); ++k) back[k] = -last_solution_.angles[k];
       solutions_.push_back({last_solution_.t, turned(last_solution_.v, back), {}});
       if (solutions_.size() > 3) solutions_.pop_front();
@@ -512,7 +515,7 @@ class RunupProblem {
         if (j != i) weight *= (t - solutions_[j].t) / (solutions_[i].t - solutions_[j].t);
       frame += weight * solutions_[i].v;
     }
-    return turned(frame, angles);
+    return frame.allFinite() ? turned(frame, angles) : vz0;
   }
 
   // g(v_Z): the massless rows of M v' + (D + Omega G) v + K q - F (M_Z = 0) at state_ with
@@ -531,12 +534,12 @@ class RunupProblem {
   }
 
   // v*_Z: Newton's method with backtracking on the massless force balance, started from
-  // the velocities in y (IDA's predictor or iterate), the Jacobian dg/dv_Z by central
-  // differences. Why nested and not left to IDA's Newton iteration (issue #4): the film
-  // force on a massless journal depends on its velocity through w = v - (Omega/2) x e; in
-  // the oil whip |w| is a small difference (3e-4 m/s against |v| = 0.033 m/s at eps 0.925)
-  // and the force varies several-fold when w turns by tens of degrees (the pi-film's active
-  // arc sweeps the thin film). IDA accepts a Newton iterate by the size of its correction,
+  // massless_start() (else the velocities in y: IDA's predictor or iterate), the Jacobian
+  // dg/dv_Z by central differences. Why nested and not left to IDA's Newton iteration
+  // (issue #4): the film force on a massless journal depends on its velocity through
+  // w = v - (Omega/2) x e; in the oil whip |w| is a small difference (3e-4 m/s against
+  // |v| = 0.033 m/s at eps 0.925) and the force varies several-fold when w turns by tens of
+  // degrees (the pi-film's active arc sweeps the thin film). IDA accepts a Newton iterate by the size of its correction,
   // so an accepted journal velocity could leave 15-30 N of the ~100 N balance unmet; the
   // next predictor was then ~|w| off, and IDA's modified Newton (Jacobian frozen) diverged:
   // at t = 4.316 s of the Laval run with short films the force's slope doubled within one
@@ -574,7 +577,8 @@ class RunupProblem {
     // shrinks. The previous call's matrix is
     // kept for chord steps (the state moved by one IDA iterate since): from a good
     // predictor the balance then costs a film evaluation or two, as IDA's own iteration
-    // did. Converged when the correction is below 1e-2 of IDA's tolerance.
+    // did. Converged when the distance to the solution is below 1e-2 of IDA's tolerance
+    // (the test in the loop below).
     double step = velocity_step;
     Eigen::MatrixXd& a = massless_jacobian_;
     // Columns of one colour share no row (massless_colours_), so one pair of balances
@@ -615,19 +619,21 @@ class RunupProblem {
     };
     // current: a is the slope at vz (else the previous call's or the previous iterate's,
     // used for chord steps while they contract).
-    bool current = a.rows() != nz;
+    bool current = a.rows() != nz || jacobian_angles_.size() != angles.size();
     if (current) {
       differentiate();
     } else {
       // The carried slope follows its film journals' frames (massless_start()): each
-      // journal's block turns with its eccentricity (exactly so for a circular film; for a
-      // lobed one a first guess, which the secant updates and the contraction test below
-      // correct). In the oil whip the film's damping is strongly anisotropic (full-film
-      // short-bearing theory: C_rr / C_tt = (1 + 2 eps^2) / (1 - eps^2), 150 at eps 0.99),
-      // so a slope left in the y, z frame of a step ~0.03 rad earlier missed the tangential
-      // part several times over, and the chord steps failed: the Laval run with Reynolds films took 44k
-      // difference Jacobians over its first 6 s, 19k with the blocks turned (12 s with
-      // short films: 300k and 38k; 3.5 M balances and 2.1 M).
+      // journal's own block turns with its eccentricity (for a journal in a circular film
+      // the exact map of the slope under a turn of the state; for a lobed film, or the ring
+      // blocks of a massless floating ring, which stay as they are, a first guess that the
+      // secant updates and the contraction test below correct). In the oil whip the film's
+      // damping is strongly anisotropic (full-film short-bearing theory: C_rr / C_tt =
+      // (1 + 2 eps^2) / (1 - eps^2), 150 at eps 0.99), so a slope left in the y, z frame of
+      // a step ~0.03 rad earlier missed the tangential part several times over, and the
+      // chord steps failed: the Laval run with Reynolds films took 44k difference Jacobians
+      // over its first 6 s, 19k with the blocks turned (12 s with short films: 300k and
+      // 38k; 3.5 M balances and 2.1 M).
       for (std::size_t k = 0; k < film_journals_.size(); ++k) {
         const double turn = angles[k] - jacobian_angles_[k], c = std::cos(turn), s = std::sin(turn);
         const int iy = film_journals_[k].y, iz = film_journals_[k].z;
@@ -703,6 +709,7 @@ class RunupProblem {
           vz = trial;
           g = g_trial;
           accepted = true;
+          if (lambda < 1.0) previous_size = 0.0;  // a damped step shows no contraction rate
         }
       }
       if (accepted) {
@@ -1155,6 +1162,7 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
     if (time < next_progress && time < spec.duration) return;
     next_progress = time + options.progress_interval;
     IDAGetNumSteps(sun.ida, &last_steps);
+    last_steps += result.statistics.steps;  // of the segments before the last stop
     RunupProgress p{time, spec.duration, profile.speed(time) * kHzPerRad, last_steps};
     if (options.progress) {
       options.progress(p);
@@ -1162,6 +1170,22 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
       fmt::print(stderr, "runup: t = {:.3f} s of {:.3f} s, {:.1f} Hz, {} steps\n", p.time, p.duration,
                  p.speed_hz, p.steps);
     }
+  };
+
+  // IDA's counters added to st: each IDAReInit resets them, so a run's statistics are the
+  // sum over the segments between its stops.
+  const auto add_ida_counters = [&](RunupStatistics& st) {
+    const auto add = [&](int (*get)(void*, long*), long& to) {
+      long n = 0;
+      get(sun.ida, &n);
+      to += n;
+    };
+    add(IDAGetNumSteps, st.steps);
+    add(IDAGetNumResEvals, st.residual_evaluations);
+    add(IDAGetNumJacEvals, st.jacobian_evaluations);
+    add(IDAGetNumErrTestFails, st.error_test_failures);
+    add(IDAGetNumNonlinSolvIters, st.nonlinear_iterations);
+    add(IDAGetNumNonlinSolvConvFails, st.nonlinear_convergence_failures);
   };
 
   // Integrates to tout (returning the interpolated state there), restarting at stops.
@@ -1175,6 +1199,7 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
         t = stops[next_stop];
         if (next_stop + 1 < stops.size()) {
           ++next_stop;
+          add_ida_counters(result.statistics);
           check(IDAReInit(sun.ida, t, sun.y, sun.yp), "IDAReInit");
           check(IDASetStopTime(sun.ida, stops[next_stop]), "IDASetStopTime");
           if (!consistent_start(std::min(t + dt_out, stops[next_stop]))) return false;
@@ -1223,12 +1248,7 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
   result.end_time = t;
   result.final_state = problem.state_at(t, N_VGetArrayPointer(sun.y));
   RunupStatistics& st = result.statistics;
-  IDAGetNumSteps(sun.ida, &st.steps);
-  IDAGetNumResEvals(sun.ida, &st.residual_evaluations);
-  IDAGetNumJacEvals(sun.ida, &st.jacobian_evaluations);
-  IDAGetNumErrTestFails(sun.ida, &st.error_test_failures);
-  IDAGetNumNonlinSolvIters(sun.ida, &st.nonlinear_iterations);
-  IDAGetNumNonlinSolvConvFails(sun.ida, &st.nonlinear_convergence_failures);
+  add_ida_counters(st);
   IDAGetLastOrder(sun.ida, &st.last_order);
   IDAGetLastStep(sun.ida, &st.last_step);
   st.massless_iterations = problem.massless_iterations();

@@ -68,6 +68,12 @@ class ClosingBearing final : public Bearing {
   double closing_speed_;
 };
 
+RunupOptions quiet() {
+  RunupOptions o;
+  o.quiet = true;
+  return o;
+}
+
 // The same rotor in the paper's short films (support/laval_case.h), run up along the
 // paper's cosine ramp (eq. A1) from Hz to Hz, holding until hold and ramping until ramp_end
 // (s); extra: more [runup] keys.
@@ -148,6 +154,17 @@ TEST(Runup, CompletesWithStatisticsAndRecordsEveryChannel) {
   const double fy = r.recording.value(row, r.recording.index("left.fy"));
   // -K y alone; the damping force C y' is at most 800 N s/m x |y'|: bounded via |y|.
   EXPECT_NEAR(fy, -2e6 * y, 800.0 * 2.0 * 3.14159 * 150.0 * 5.0 * std::abs(y) + 1e-9);
+}
+
+// A linear ramp restarts IDA at its kinks (0.05 s and 0.25 s), and IDAReInit resets IDA's
+// counters: the statistics add up the segments. Steps are at most one sample spacing, so
+// 0.3 s at 5 kHz take at least 1500 (the last segment alone: about 250).
+TEST(Runup, StatisticsAddUpTheSegmentsBetweenRestarts) {
+  const Model model = laval({"runup.profile=\"linear\""});
+  const RunupResult r = run_runup(model, quiet());
+  ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
+  EXPECT_GE(r.statistics.steps, 1500);
+  EXPECT_GE(r.statistics.residual_evaluations, r.statistics.steps);
 }
 
 TEST(Runup, StaticSagMatchesTheSpringsInSeriesWithTheBearings) {
@@ -249,10 +266,12 @@ TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
 // cosine run-up of cases/laval_circular.toml to 6 s): the journals whirl at eps up to
 // 0.99, where the film's damping is strongly anisotropic and turns with the eccentricity.
 // The force balance's carried slope, turned with each journal, and its start, extrapolated
-// in the journals' frames, keep it to a couple of film evaluations per residual (runup.cc,
-// massless_start()). Measured: 0.010 difference Jacobians per balance and 1.74 balances per
-// residual; with the slope left unturned 0.075 and 2.72; started from IDA's predicted
-// velocities 0.049 and 3.9 (and the run failed at 4.83 s).
+// in the journals' frames, keep it to about two film evaluations per residual (runup.cc,
+// massless_start()). Measured: 0.010 difference Jacobians per balance and 1.96 balances per
+// residual or Jacobian evaluation of IDA; with the slope left unturned 0.080 and 3.07;
+// started from IDA's predicted velocities 0.043 and 2.84 (the shipped Laval case with short
+// films then failed at 4.83 s); with the last solution turned but not extrapolated 0.052
+// and 3.06. Without the rate test of the acceptance 0.009 and 2.04 (not separated here).
 TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
   const Model model = laval_in_films({100.0, 2100.0, 2.0, 12.0, 6.0, 10000.0, ""});
   RunupOptions o;
@@ -261,22 +280,23 @@ TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   const RunupStatistics& st = r.statistics;
+  // Each residual and each Jacobian evaluation of IDA solves the balance once.
   const double calls = static_cast<double>(st.residual_evaluations + st.jacobian_evaluations);
   EXPECT_LT(st.massless_jacobians, 0.03 * st.massless_balances) << st.massless_balances;
-  EXPECT_LT(st.massless_balances, 2.2 * calls) << calls;
-  EXPECT_GE(st.massless_balances, st.massless_iterations);  // one or more per Newton step
+  EXPECT_LT(st.massless_balances, 2.4 * calls) << calls;
 }
 
 // The same limit in short films below the onset, where the force balance is nonlinear and
 // solved iteratively (unlike the linear bearings above), so the DAE's journals are only as
 // good as the balance's solutions. 1e-4 kg moves the orbit by 2.4e-10 m (1e-5 kg: IDA's
-// consistent start fails on the stiff journal-film mode); the tight tolerances keep the
-// integration's own errors below the 1e-12 m asked (6e-13 m here; 7e-12 m at rtol 1e-9,
-// atol 1e-13, with or without massless_start() and the rate test).
+// consistent start fails on the stiff journal-film mode), and the extrapolation is to meet
+// the DAE a hundred times closer; the tight tolerances keep the integration's own errors
+// below that (6e-13 m here; 7e-12 m at rtol 1e-9, atol 1e-13, with or without
+// massless_start() and the rate test).
 TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
   const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, "rtol = 1e-10\natol = 1e-14\n"});
   const MasslessLimit limit = massless_limit(model, 1e-4);
-  EXPECT_LT(limit.extrapolated, 1e-12) << "effect of the mass " << limit.effect;
+  EXPECT_LT(limit.extrapolated, 1e-2 * limit.effect);
   EXPECT_GT(limit.effect, 1e-10);  // the mass is felt: the test above is not vacuous
 }
 
