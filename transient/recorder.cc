@@ -153,14 +153,25 @@ ModelChannels::ModelChannels(const Model& model, const std::vector<std::string>&
   });
 }
 
-void ModelChannels::evaluate(double t, const ModelState& s, ModelWorkspace& ws, std::span<double> row) const {
+void ModelChannels::evaluate(double t, const ModelState& s, ModelWorkspace& ws, std::span<double> row,
+                             const KnownBearingForces& known) const {
   constexpr double kHzPerRad = 0.5 / std::numbers::pi;
   std::vector<BearingOutput> out;
   if (needs_bearings_) {
     out.resize(model_->bearings.size());
     for (std::size_t b = 0; b < out.size(); ++b) {
       const BearingPlacement& p = model_->bearings[b];
-      out[b] = p.bearing->evaluate(bearing_input(p, s), *ws.bearings[b]);
+      const BearingInput in = bearing_input(p, s);
+      if (b < known.size() && known[b] && !p.bearing->has_ring()) {
+        const std::vector<double> c = p.bearing->clearances();
+        const double eps = c.empty() ? 0.0 : in.position.head<2>().norm() / c[0];
+        if (eps < 1.0) {
+          out[b].force = *known[b];
+          out[b].eccentricity_ratio[0] = eps;
+          continue;
+        }
+      }
+      out[b] = p.bearing->evaluate(in, *ws.bearings[b]);
     }
   }
   for (std::size_t i = 0; i < sources_.size(); ++i) {

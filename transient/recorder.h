@@ -7,6 +7,7 @@
 #pragma once
 
 #include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -52,6 +53,10 @@ class Recording {
 };
 
 
+// Per bearing: its forces when they are known without evaluating it (a run-up's massless
+// journal: the film carries what the shaft puts on the journal), else empty.
+using KnownBearingForces = std::vector<std::optional<BearingVector>>;
+
 class ModelChannels {
  public:
   // selection: channel names to record besides time and speed (any node "LABEL.y|z");
@@ -59,8 +64,11 @@ class ModelChannels {
   // channel. Throws std::invalid_argument naming an unknown channel and the valid ones.
   ModelChannels(const Model& model, const std::vector<std::string>& selection);
   const std::vector<Channel>& channels() const { return channels_; }
-  // One row of values in the order of channels() at time t.
-  void evaluate(double t, const ModelState& state, ModelWorkspace& ws, std::span<double> row) const;
+  // One row of values in the order of channels() at time t. A bearing with known forces
+  // is not evaluated: its eccentricity ratios come from the positions (|e| / c per film),
+  // unless a film would be closed there (the evaluation then says so).
+  void evaluate(double t, const ModelState& state, ModelWorkspace& ws, std::span<double> row,
+                const KnownBearingForces& known = {}) const;
   // Name of the y displacement channel of the first bearing's journal node.
   static std::string default_spectrogram_channel(const Model& model);
 

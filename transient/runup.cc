@@ -241,6 +241,28 @@ class RunupProblem {
       for (int c = 0; c < nc; ++c) values_[z_entries_[i * nc + c]] = x(i, c);
   }
 
+  // The forces of the bearings whose DOFs are all massless and loaded by no other bearing:
+  // the journal's force balance, (D v + Omega G v + K q)_Z minus the external loads, at y
+  // (for the recorder: its samples then cost no film solve; 5 % of the film solves of the
+  // 12 s Laval run-up with Reynolds films). Empty for the other bearings.
+  KnownBearingForces balanced_forces(double t, const double* y) {
+    KnownBearingForces out(model_.bearings.size());
+    if (z_.empty()) return out;
+    external_loads(t, state_at(t, y));
+    using Map = Eigen::Map<const Eigen::VectorXd>;
+    const Map q(y + iq(0), nf_), v(y + iv(0), nf_);
+    const Eigen::VectorXd structural = damping_ * v + state_.shaft_speed * (gyroscopic_ * v) + stiffness_ * q;
+    for (std::size_t b = 0; b < out.size(); ++b) {
+      if (!balanced_[b]) continue;
+      const BearingPlacement& p = model_.bearings[b];
+      BearingVector f = BearingVector::Zero();
+      for (std::size_t i = 0; i < p.dofs.size(); ++i)
+        f(i) = structural(free_of_[p.dofs[i]]) - external_(p.dofs[i]);
+      out[b] = f;
+    }
+    return out;
+  }
+
   long massless_iterations() const { return massless_iterations_; }
   long massless_balances() const { return massless_balances_; }
   long massless_jacobians() const { return massless_jacobians_; }
@@ -269,11 +291,16 @@ class RunupProblem {
   static constexpr int kMaxOut = kMaxBearingPositions + 1;
   // The massless force balance: Newton iterations at most, the smallest damping factor of
   // a Newton step, the smallest difference step (fraction of the first), and the accuracy
-  // of v*_Z as a fraction of IDA's velocity tolerance.
+  // of v*_Z as a fraction of IDA's velocity tolerance: a third of IDA's own Newton
+  // tolerance (0.33 of its weighted norm). Against 1e-2, the 12 s Laval run-up with
+  // Reynolds films took 1.82 M force balances instead of 2.20 M (412k steps either way),
+  // its channels the same to 3e-4 (rms orbit per 0.11 s window after the onset's growth,
+  // 2e-3 for the film forces) and the same onset; at 0.3, 1.67 M balances but the peak
+  // eccentricity 0.9983 against 0.9980 and the forces' rms 3 % off; at 1 the run failed.
   static constexpr int kMasslessMaxIterations = 50;
   static constexpr double kMasslessMinDamping = 1.0 / 1024.0;
   static constexpr double kMasslessMinStep = 1e-6;
-  static constexpr double kMasslessAccuracy = 1e-2;
+  static constexpr double kMasslessAccuracy = 0.1;
 
   // Static and unbalance loads into external_ (and force_, torque_ reset to them).
   void external_loads(double t, const ModelState& s) {
@@ -397,6 +424,16 @@ class RunupProblem {
       }
       on_massless_[b] = any;
       only_massless_[b] = any && all;
+    }
+    std::vector<int> bearings_on(model_.num_positions, 0);
+    for (const BearingPlacement& p : model_.bearings)
+      for (int dof : p.dofs) ++bearings_on[dof];
+    balanced_.assign(model_.bearings.size(), false);
+    for (std::size_t b = 0; b < model_.bearings.size(); ++b) {
+      const BearingPlacement& p = model_.bearings[b];
+      balanced_[b] = only_massless_[b] && std::all_of(p.dofs.begin(), p.dofs.end(), [&](int dof) {
+        return free_of_[dof] >= 0 && is_z[free_of_[dof]] && bearings_on[dof] == 1;
+      });
     }
     massless_clearance_ = std::numeric_limits<double>::infinity();
     for (std::size_t b = 0; b < model_.bearings.size(); ++b)
@@ -577,7 +614,7 @@ class RunupProblem {
     // shrinks. The previous call's matrix is
     // kept for chord steps (the state moved by one IDA iterate since): from a good
     // predictor the balance then costs a film evaluation or two, as IDA's own iteration
-    // did. Converged when the distance to the solution is below 1e-2 of IDA's tolerance
+    // did. Converged when the distance to the solution is below 0.1 of IDA's tolerance
     // (the test in the loop below).
     double step = velocity_step;
     Eigen::MatrixXd& a = massless_jacobian_;
@@ -867,7 +904,7 @@ class RunupProblem {
   // else; (D)_ZZ, (G)_ZZ; the columns of their Jacobian rows, the positions of those
   // entries in values_ (row-major) and of v_Z among the columns.
   std::vector<int> z_;
-  std::vector<bool> on_massless_, only_massless_;
+  std::vector<bool> on_massless_, only_massless_, balanced_;  // balanced_forces()
   Eigen::MatrixXd structural_zz_damping_, structural_zz_gyroscopic_;
   std::vector<int> z_columns_, z_velocity_column_;
   std::vector<long> z_entries_;
@@ -1225,7 +1262,9 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
     if (!advance(tout)) break;
     if (options.record) {
       try {
-        channels->evaluate(tout, problem.state_at(tout, N_VGetArrayPointer(sun.y)), record_ws, row);
+        const double* y = N_VGetArrayPointer(sun.y);
+        const KnownBearingForces known = problem.balanced_forces(tout, y);
+        channels->evaluate(tout, problem.state_at(tout, y), record_ws, row, known);
       } catch (const FilmClosedError& e) {
         // The film closed between accepted steps; record what was reached and say where.
         note_film_closed(data, e, tout, N_VGetArrayPointer(sun.y));

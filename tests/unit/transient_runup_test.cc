@@ -92,18 +92,18 @@ Model laval_in_films(const CosineRunup& r) {
 // The DAE's journal_left.y (a) against the ODE's with every massless DOF given mass (b) and
 // 2 mass (c): the ODE differs from the DAE by the journals' inertia, to first order in the
 // mass, so the DAE is the limit m -> 0 when the Richardson extrapolation 2 b - c to m = 0
-// meets it far closer than b does. Returns max |2 b - c - a| and max |b - a|.
+// meets it far closer than b does. Returns max |2 b - c - a| and max |b - a| of a channel.
 struct MasslessLimit {
   double extrapolated = 0.0, effect = 0.0;
 };
-MasslessLimit massless_limit(const Model& model, double mass) {
+MasslessLimit massless_limit(const Model& model, double mass, const std::string& channel = "journal_left.y") {
   RunupOptions o;
   o.quiet = true;
   const auto journal_y = [&](double m) {
     o.massless_mass = m;
     const RunupResult r = run_runup(model, o);
     EXPECT_EQ(r.status, RunupStatus::kCompleted) << r.message;
-    return r.recording.column("journal_left.y");
+    return r.recording.column(channel);
   };
   const auto a = journal_y(0.0), b = journal_y(mass), c = journal_y(2.0 * mass);
   EXPECT_EQ(a.size(), b.size());
@@ -266,12 +266,12 @@ TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
 // cosine run-up of cases/laval_circular.toml to 6 s): the journals whirl at eps up to
 // 0.99, where the film's damping is strongly anisotropic and turns with the eccentricity.
 // The force balance's carried slope, turned with each journal, and its start, extrapolated
-// in the journals' frames, keep it to about two film evaluations per residual (runup.cc,
-// massless_start()). Measured: 0.010 difference Jacobians per balance and 1.96 balances per
-// residual or Jacobian evaluation of IDA; with the slope left unturned 0.080 and 3.07;
-// started from IDA's predicted velocities 0.043 and 2.84 (the shipped Laval case with short
-// films then failed at 4.83 s); with the last solution turned but not extrapolated 0.052
-// and 3.06. Without the rate test of the acceptance 0.009 and 2.04 (not separated here).
+// in the journals' frames, keep it to about 1.5 film evaluations per residual (runup.cc,
+// massless_start(); the balance solved to 0.1 of IDA's tolerance). Measured: 0.0083
+// difference Jacobians per balance and 1.47 balances per residual or Jacobian evaluation
+// of IDA; with the slope left unturned 0.088 and 2.62; started from IDA's predicted
+// velocities the run fails; with the last solution turned but not extrapolated 0.0070 and
+// 1.77. Without the rate test of the acceptance 0.0074 and 1.52 (not separated here).
 TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
   const Model model = laval_in_films({100.0, 2100.0, 2.0, 12.0, 6.0, 10000.0, ""});
   RunupOptions o;
@@ -283,7 +283,7 @@ TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
   // Each residual and each Jacobian evaluation of IDA solves the balance once.
   const double calls = static_cast<double>(st.residual_evaluations + st.jacobian_evaluations);
   EXPECT_LT(st.massless_jacobians, 0.03 * st.massless_balances) << st.massless_balances;
-  EXPECT_LT(st.massless_balances, 2.4 * calls) << calls;
+  EXPECT_LT(st.massless_balances, 1.6 * calls) << calls;
 }
 
 // The same limit in short films below the onset, where the force balance is nonlinear and
@@ -298,6 +298,18 @@ TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
   const MasslessLimit limit = massless_limit(model, 1e-4);
   EXPECT_LT(limit.extrapolated, 1e-2 * limit.effect);
   EXPECT_GT(limit.effect, 1e-10);  // the mass is felt: the test above is not vacuous
+}
+
+// The recorder takes a massless journal's film force from its force balance (no film
+// solve at the samples); a journal with mass has its film evaluated at the sample. The
+// light journals' film forces, extrapolated to m = 0, meet the balance's.
+TEST(Runup, RecordedFilmForceOfMasslessJournalsIsTheLimitOfLightJournals) {
+  const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, "rtol = 1e-10\natol = 1e-14\n"});
+  for (const char* channel : {"left.fy", "right.fz"}) {
+    const MasslessLimit limit = massless_limit(model, 1e-4, channel);
+    EXPECT_LT(limit.extrapolated, 1e-2 * limit.effect) << channel;
+    EXPECT_GT(limit.effect, 1e-6) << channel;  // N: the mass is felt
+  }
 }
 
 TEST(Runup, SupportedNodeStaysFixed) {
