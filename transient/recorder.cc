@@ -162,14 +162,11 @@ void ModelChannels::evaluate(double t, const ModelState& s, ModelWorkspace& ws, 
     for (std::size_t b = 0; b < out.size(); ++b) {
       const BearingPlacement& p = model_->bearings[b];
       const BearingInput in = bearing_input(p, s);
-      if (b < known.size() && known[b] && !p.bearing->has_ring()) {
+      if (b < known.size() && known[b] && !p.bearing->has_ring() && p.bearing->films_open(in)) {
         const std::vector<double> c = p.bearing->clearances();
-        const double eps = c.empty() ? 0.0 : in.position.head<2>().norm() / c[0];
-        if (eps < 1.0) {
-          out[b].force = *known[b];
-          out[b].eccentricity_ratio[0] = eps;
-          continue;
-        }
+        out[b].force = *known[b];
+        if (!c.empty()) out[b].eccentricity_ratio[0] = in.position.head<2>().norm() / c[0];
+        continue;
       }
       out[b] = p.bearing->evaluate(in, *ws.bearings[b]);
     }

@@ -65,8 +65,9 @@ class ModelChannels {
   ModelChannels(const Model& model, const std::vector<std::string>& selection);
   const std::vector<Channel>& channels() const { return channels_; }
   // One row of values in the order of channels() at time t. A bearing with known forces
-  // is not evaluated: its eccentricity ratios come from the positions (|e| / c per film),
-  // unless a film would be closed there (the evaluation then says so).
+  // (a journal bearing: one film, no ring) is not evaluated: its force is the known one and
+  // its eccentricity ratio |e| / c, unless its film is closed there (the evaluation then
+  // throws FilmClosedError).
   void evaluate(double t, const ModelState& state, ModelWorkspace& ws, std::span<double> row,
                 const KnownBearingForces& known = {}) const;
   // Name of the y displacement channel of the first bearing's journal node.

@@ -122,7 +122,8 @@ class RunupProblem {
   // which in the error test's k-th differences had pushed BDF to order 2-3: the 12 s Laval
   // Reynolds run-up took 883k steps with 68k error-test failures, 409k and 1.0k without
   // them, its channels unchanged to 0.1 % (rms orbit, peak eps per window, whirl
-  // frequency, against an error-tested run at rtol 1e-5). An algebraic ring speed has no
+  // frequency, against an error-tested run at rtol 1e-5; the balance at 1e-2 of IDA's
+  // tolerance). An algebraic ring speed has no
   // such cover (a circular ring's angle enters nothing); leaving it out doubled the
   // turbocharger's steps and convergence failures.
   bool error_test_without_algebraic() const {
@@ -241,10 +242,12 @@ class RunupProblem {
       for (int c = 0; c < nc; ++c) values_[z_entries_[i * nc + c]] = x(i, c);
   }
 
-  // The forces of the bearings whose DOFs are all massless and loaded by no other bearing:
-  // the journal's force balance, (D v + Omega G v + K q)_Z minus the external loads, at y
-  // (for the recorder: its samples then cost no film solve; 5 % of the film solves of the
-  // 12 s Laval run-up with Reynolds films). Empty for the other bearings.
+  // The forces of the bearings whose DOFs are all massless, loaded by no other bearing and
+  // without structural damping among the massless velocities: the journal's force
+  // balance, (D v + Omega G v + K q)_Z minus the external loads, at y (for the recorder:
+  // its samples then cost no film solve, 5 % of the film solves of the 12 s Laval run-up
+  // with Reynolds films, and the force does not depend on IDA's interpolation of the
+  // algebraic v_Z). Empty for the other bearings.
   KnownBearingForces balanced_forces(double t, const double* y) {
     KnownBearingForces out(model_.bearings.size());
     if (z_.empty()) return out;
@@ -297,6 +300,8 @@ class RunupProblem {
   // its channels the same to 3e-4 (rms orbit per 0.11 s window after the onset's growth,
   // 2e-3 for the film forces) and the same onset; at 0.3, 1.67 M balances but the peak
   // eccentricity 0.9983 against 0.9980 and the forces' rms 3 % off; at 1 the run failed.
+  // The three-lobe run-up onset moved 285.7 -> 293.8 Hz, within the band 285.7-293.8 Hz it
+  // takes for nested tolerances 0.01-0.2 in no order (the whirl's seed is numerical).
   static constexpr int kMasslessMaxIterations = 50;
   static constexpr double kMasslessMinDamping = 1.0 / 1024.0;
   static constexpr double kMasslessMinStep = 1e-6;
@@ -428,11 +433,18 @@ class RunupProblem {
     std::vector<int> bearings_on(model_.num_positions, 0);
     for (const BearingPlacement& p : model_.bearings)
       for (int dof : p.dofs) ++bearings_on[dof];
+    // (D + Omega G)_ZZ couples the massless velocities: a row with such terms would take
+    // them at IDA's interpolated v_Z.
+    std::vector<bool> zz_damped(nf_, false);
+    for (int i : z_)
+      for (int j : z_)
+        if (damping_.coeff(i, j) != 0.0 || gyroscopic_.coeff(i, j) != 0.0) zz_damped[i] = true;
     balanced_.assign(model_.bearings.size(), false);
     for (std::size_t b = 0; b < model_.bearings.size(); ++b) {
       const BearingPlacement& p = model_.bearings[b];
       balanced_[b] = only_massless_[b] && std::all_of(p.dofs.begin(), p.dofs.end(), [&](int dof) {
-        return free_of_[dof] >= 0 && is_z[free_of_[dof]] && bearings_on[dof] == 1;
+        const int k = free_of_[dof];
+        return k >= 0 && is_z[k] && !zz_damped[k] && bearings_on[dof] == 1;
       });
     }
     massless_clearance_ = std::numeric_limits<double>::infinity();
@@ -522,12 +534,14 @@ class RunupProblem {
   // turned with the eccentricity, and a new time (IDA's predictor) from the quadratic
   // extrapolation of the last three times' solutions in the journals' frames. IDA's own
   // predicted v_Z extrapolates its iterates, which leave the balance by up to its Newton
-  // tolerance (about 1e2 of the nested one), to order 5: 1e2 to 1e4 nested tolerances off
-  // in the Laval rotor's oil whip, where the film's slope changes several-fold over 1e3 of
-  // them (a few 1e-4 m/s, the size of w). Measured over 12 s with the slope turned: 2.7 M
-  // balances instead of 3.0 M with Reynolds films, 1.4 M instead of 2.1 M with short films
-  // (started from IDA's v_Z, the short-film run failed at 4.83 s once the rate test of
-  // solve_massless_velocities() was in). Extrapolated in y and z (which turn by ~0.1 rad
+  // tolerance, to order 5: 1 to 100 of IDA's velocity tolerances off in the Laval rotor's
+  // oil whip, where the film's slope changes several-fold over 10 of them (a few 1e-4 m/s,
+  // the size of w). Measured over 12 s with the slope turned and the balance solved to
+  // 1e-2 of IDA's tolerance: 2.7 M balances instead of 3.0 M with Reynolds films, 1.4 M
+  // instead of 2.1 M with short films (started from IDA's v_Z, the short-film run failed
+  // at 4.83 s once the rate test of solve_massless_velocities() was in). With the balance
+  // at 0.1 of IDA's tolerance the start is, in the whip, a median 2 of IDA's velocity
+  // tolerances off at a new time and 0.5 at a later iterate (IDA's v_Z: 16 and 2). Extrapolated in y and z (which turn by ~0.1 rad
   // per step) or to higher order (the iterates' noise), the start was worse than IDA's.
   // Only solutions at accepted times enter: a retry at an earlier time drops the later ones.
   Eigen::VectorXd massless_start(double t, const Eigen::VectorXd& vz0, const std::vector<double>& angles) {
@@ -670,7 +684,7 @@ class RunupProblem {
       // a step ~0.03 rad earlier missed the tangential part several times over, and the
       // chord steps failed: the Laval run with Reynolds films took 44k difference Jacobians
       // over its first 6 s, 19k with the blocks turned (12 s with short films: 300k and
-      // 38k; 3.5 M balances and 2.1 M).
+      // 38k; 3.5 M balances and 2.1 M; the balance at 1e-2 of IDA's tolerance).
       for (std::size_t k = 0; k < film_journals_.size(); ++k) {
         const double turn = angles[k] - jacobian_angles_[k], c = std::cos(turn), s = std::sin(turn);
         const int iy = film_journals_[k].y, iz = film_journals_[k].z;
@@ -1133,10 +1147,12 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
   if (problem.error_test_without_algebraic()) check(IDASetSuppressAlg(sun.ida, SUNTRUE), "IDASetSuppressAlg");
   // Steps no longer than the sample spacing. IDA's interpolated samples would be accurate
   // without the bound (Laval, 0-4.2 s: 26k steps instead of 45k), but the whirl grows from
-  // the integration's own errors (README, Known limits), and without it the three-lobe
-  // run-up onset moves one spectrogram window later (281.7 -> 293.8 Hz, verify's difference
-  // 9.5 -> 14.2 % of the 15 % tolerance); above the onset the error test asks for shorter
-  // steps anyway (12 s Laval run-up: 5 % more steps with the bound).
+  // the integration's own errors (README, Known limits): its seed, and the run-up onset,
+  // then depend on how far the steps stretch below the onset (measured with the balance at
+  // 1e-2 of IDA's tolerance: the three-lobe onset 281.7 Hz with the bound, 293.8 Hz
+  // without; the nested tolerance moves it within 285.7-293.8 Hz as much). Above the onset
+  // the error test asks for shorter steps anyway (12 s Laval run-up: 5 % more steps with
+  // the bound).
   check(IDASetMaxStep(sun.ida, dt_out), "IDASetMaxStep");
   check(IDASetMaxNumSteps(sun.ida, 100000), "IDASetMaxNumSteps");
   if (data.sparse) {

@@ -69,6 +69,9 @@ class Bearing {
   virtual std::unique_ptr<BearingWorkspace> make_workspace() const = 0;
   // Throws FilmClosedError (film/film_model.h) naming the bearing where a film closes.
   virtual BearingOutput evaluate(const BearingInput& in, BearingWorkspace& ws) const = 0;
+  // Whether evaluate() would find every film open (h > 0 everywhere) at this state, from
+  // the geometry alone. Without an override: only a bearing without films.
+  virtual bool films_open(const BearingInput& /*in*/) const { return clearances().empty(); }
   // Central finite differences of evaluate(), step scaled with the smallest clearance.
   virtual BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws) const;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "bearing/bearing.h"
+#include "film/film_geometry.h"
 #include "film/film_model.h"
 
 namespace whirl {
@@ -16,9 +17,13 @@ class JournalBearing final : public Bearing {
   std::vector<double> clearances() const override { return {film_->spec().clearance}; }
   std::unique_ptr<BearingWorkspace> make_workspace() const override;
   BearingOutput evaluate(const BearingInput& in, BearingWorkspace& ws) const override;
+  bool films_open(const BearingInput& in) const override;
 
  private:
+  FilmKinematics kinematics(const BearingInput& in) const;
+
   std::unique_ptr<FilmModel> film_;
+  FilmGeometry geometry_;  // of film_, for films_open()
   std::string where_;  // for FilmClosedError messages
 };
 

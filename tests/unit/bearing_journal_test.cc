@@ -3,6 +3,8 @@
 // film that closes is reported with the bearing's name.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "bearing/bearing.h"
 #include "bearing/journal_bearing.h"
 
@@ -72,6 +74,38 @@ TEST(JournalBearing, ClosedFilmNamesTheBearing) {
     EXPECT_EQ(std::string(e.what()).rfind("bearing 'left': ", 0), 0u) << e.what();
     EXPECT_NEAR(e.eccentricity_ratio(), 1.01, 1e-9);
   }
+}
+
+// films_open() (the recorder's check before it uses a known force) agrees with the film's
+// own closure test: a three-lobe bore (a = 0.1) closes from eps 0.9 towards a lobe's
+// thinnest clearance and stays open to eps 1.1 towards its widest.
+TEST(JournalBearing, FilmsOpenAgreesWithTheFilmsClosureTest) {
+  BearingSpec spec;
+  spec.name = "left";
+  spec.kind = BearingKind::kJournal;
+  spec.film = short_film();
+  spec.film.profile = ProfileSpec{3, 0.1, 0.0, ProfileSurface::kBore};
+  const auto bearing = make_bearing(spec);
+  auto ws = bearing->make_workspace();
+  int open = 0, closed = 0;
+  for (double eps : {0.5, 0.89, 0.91, 0.95, 1.05, 1.12}) {
+    for (int j = 0; j < 48; ++j) {
+      const double phi = 2.0 * std::numbers::pi * j / 48;
+      BearingInput in;
+      in.position.head<2>() << eps * spec.film.clearance * std::cos(phi), eps * spec.film.clearance * std::sin(phi);
+      in.shaft_speed = 1000.0;
+      bool evaluates = true;
+      try {
+        bearing->evaluate(in, *ws);
+      } catch (const FilmClosedError&) {
+        evaluates = false;
+      }
+      EXPECT_EQ(bearing->films_open(in), evaluates) << "eps " << eps << ", phi " << phi;
+      (evaluates ? open : closed) += 1;
+    }
+  }
+  EXPECT_GT(open, 150);   // both outcomes occur: eps 0.91-1.05 close near some lobes only
+  EXPECT_GT(closed, 50);
 }
 
 TEST(JournalBearing, InvalidFilmNamesTheBearing) {

@@ -89,7 +89,7 @@ Model laval_in_films(const CosineRunup& r) {
   return build_model(test::laval_case({.name = "laval-films", .runup = runup}));
 }
 
-// The DAE's journal_left.y (a) against the ODE's with every massless DOF given mass (b) and
+// A channel of the DAE (a) against the ODE's with every massless DOF given mass (b) and
 // 2 mass (c): the ODE differs from the DAE by the journals' inertia, to first order in the
 // mass, so the DAE is the limit m -> 0 when the Richardson extrapolation 2 b - c to m = 0
 // meets it far closer than b does. Returns max |2 b - c - a| and max |b - a| of a channel.
@@ -99,13 +99,13 @@ struct MasslessLimit {
 MasslessLimit massless_limit(const Model& model, double mass, const std::string& channel = "journal_left.y") {
   RunupOptions o;
   o.quiet = true;
-  const auto journal_y = [&](double m) {
+  const auto recorded = [&](double m) {
     o.massless_mass = m;
     const RunupResult r = run_runup(model, o);
     EXPECT_EQ(r.status, RunupStatus::kCompleted) << r.message;
     return r.recording.column(channel);
   };
-  const auto a = journal_y(0.0), b = journal_y(mass), c = journal_y(2.0 * mass);
+  const auto a = recorded(0.0), b = recorded(mass), c = recorded(2.0 * mass);
   EXPECT_EQ(a.size(), b.size());
   EXPECT_EQ(a.size(), c.size());
   MasslessLimit out;
@@ -291,8 +291,8 @@ TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
 // good as the balance's solutions. 1e-4 kg moves the orbit by 2.4e-10 m (1e-5 kg: IDA's
 // consistent start fails on the stiff journal-film mode), and the extrapolation is to meet
 // the DAE a hundred times closer; the tight tolerances keep the integration's own errors
-// below that (6e-13 m here; 7e-12 m at rtol 1e-9, atol 1e-13, with or without
-// massless_start() and the rate test).
+// below that (4.9e-13 m here, 6e-13 m with the balance at 1e-2 of IDA's tolerance; 7e-12 m
+// at rtol 1e-9, atol 1e-13, with or without massless_start() and the rate test).
 TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
   const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, "rtol = 1e-10\natol = 1e-14\n"});
   const MasslessLimit limit = massless_limit(model, 1e-4);
@@ -300,16 +300,35 @@ TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
   EXPECT_GT(limit.effect, 1e-10);  // the mass is felt: the test above is not vacuous
 }
 
-// The recorder takes a massless journal's film force from its force balance (no film
-// solve at the samples); a journal with mass has its film evaluated at the sample. The
-// light journals' film forces, extrapolated to m = 0, meet the balance's.
+// The recorder takes a massless journal's film force from its force balance, here the
+// spring's pull k (q_journal - q_disk), with no film solve at the samples (a film
+// evaluated at IDA's interpolated journal velocity, the nested solve's 0.1 of IDA's
+// tolerance times the film's damping, was 1e-3 N off); a journal with mass has its
+// film evaluated at the sample. The light journals' film forces, extrapolated to m = 0,
+// meet the balance's (1.3e-6 N of the mass's 4.2e-4 N).
+TEST(Runup, RecordedFilmForceOfMasslessJournalsIsTheirForceBalance) {
+  const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, ""});
+  const RunupResult r = run_runup(model, quiet());
+  ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
+  const Recording& rec = r.recording;
+  struct Pull {
+    const char *force, *journal, *disk;
+  };
+  for (const Pull& p : {Pull{"left.fy", "journal_left.y", "disk.y"}, Pull{"left.fz", "journal_left.z", "disk.z"},
+                        Pull{"right.fy", "journal_right.y", "disk.y"}, Pull{"right.fz", "journal_right.z", "disk.z"}}) {
+    const int force = rec.index(p.force), journal = rec.index(p.journal), disk = rec.index(p.disk);
+    for (std::size_t i = 0; i < rec.num_rows(); i += 50) {
+      const double pull = 3e6 * (rec.value(i, journal) - rec.value(i, disk));
+      ASSERT_NEAR(rec.value(i, force), pull, 1e-9) << p.force << " at row " << i;
+    }
+  }
+}
+
 TEST(Runup, RecordedFilmForceOfMasslessJournalsIsTheLimitOfLightJournals) {
   const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, "rtol = 1e-10\natol = 1e-14\n"});
-  for (const char* channel : {"left.fy", "right.fz"}) {
-    const MasslessLimit limit = massless_limit(model, 1e-4, channel);
-    EXPECT_LT(limit.extrapolated, 1e-2 * limit.effect) << channel;
-    EXPECT_GT(limit.effect, 1e-6) << channel;  // N: the mass is felt
-  }
+  const MasslessLimit limit = massless_limit(model, 1e-4, "left.fy");
+  EXPECT_LT(limit.extrapolated, 1e-2 * limit.effect);
+  EXPECT_GT(limit.effect, 1e-6);  // N: the mass is felt
 }
 
 TEST(Runup, SupportedNodeStaysFixed) {
