@@ -123,9 +123,8 @@ class RunupProblem {
   // Reynolds run-up took 883k steps with 68k error-test failures, 409k and 1.0k without
   // them, its channels unchanged to 0.1 % (rms orbit, peak eps per window, whirl
   // frequency, against an error-tested run at rtol 1e-5; the balance at 1e-2 of IDA's
-  // tolerance). An algebraic ring speed has no
-  // such cover (a circular ring's angle enters nothing); leaving it out doubled the
-  // turbocharger's steps and convergence failures.
+  // tolerance). An algebraic ring speed has no such cover (a circular ring's angle enters
+  // nothing); leaving it out doubled the turbocharger's steps and convergence failures.
   bool error_test_without_algebraic() const {
     if (z_.empty()) return false;
     for (int r = 0; r < nr_; ++r)
@@ -252,15 +251,15 @@ class RunupProblem {
     KnownBearingForces out(model_.bearings.size());
     if (z_.empty()) return out;
     external_loads(t, state_at(t, y));
-    using Map = Eigen::Map<const Eigen::VectorXd>;
-    const Map q(y + iq(0), nf_), v(y + iv(0), nf_);
-    const Eigen::VectorXd structural = damping_ * v + state_.shaft_speed * (gyroscopic_ * v) + stiffness_ * q;
+    const Eigen::VectorXd load = massless_structural_load(y);
     for (std::size_t b = 0; b < out.size(); ++b) {
       if (!balanced_[b]) continue;
       const BearingPlacement& p = model_.bearings[b];
       BearingVector f = BearingVector::Zero();
-      for (std::size_t i = 0; i < p.dofs.size(); ++i)
-        f(i) = structural(free_of_[p.dofs[i]]) - external_(p.dofs[i]);
+      for (std::size_t i = 0; i < p.dofs.size(); ++i) {
+        const auto a = std::lower_bound(z_.begin(), z_.end(), free_of_[p.dofs[i]]) - z_.begin();
+        f(i) = load(a);
+      }
       out[b] = f;
     }
     return out;
@@ -306,6 +305,17 @@ class RunupProblem {
   static constexpr double kMasslessMinDamping = 1.0 / 1024.0;
   static constexpr double kMasslessMinStep = 1e-6;
   static constexpr double kMasslessAccuracy = 0.1;
+
+  // The massless rows of (D + Omega G) v + K q minus the external loads (external_loads()
+  // first) at y, per massless DOF: what the bearings on them carry at the balance.
+  Eigen::VectorXd massless_structural_load(const double* y) const {
+    using Map = Eigen::Map<const Eigen::VectorXd>;
+    const Map q(y + iq(0), nf_), v(y + iv(0), nf_);
+    const Eigen::VectorXd structural = damping_ * v + state_.shaft_speed * (gyroscopic_ * v) + stiffness_ * q;
+    Eigen::VectorXd out(z_.size());
+    for (std::size_t a = 0; a < z_.size(); ++a) out(a) = structural(z_[a]) - external_(free_[z_[a]]);
+    return out;
+  }
 
   // Static and unbalance loads into external_ (and force_, torque_ reset to them).
   void external_loads(double t, const ModelState& s) {
@@ -515,15 +525,16 @@ class RunupProblem {
     return out;
   }
 
+  // (y, z) turned by angle: y, z := R (y, z).
+  static void turn(double angle, double& y, double& z) {
+    const double c = std::cos(angle), s = std::sin(angle), y0 = y;
+    y = c * y0 - s * z;
+    z = s * y0 + c * z;
+  }
+
   // v with each film journal's (y, z) turned by angle[j] (the other entries as they are).
   Eigen::VectorXd turned(Eigen::VectorXd v, const std::vector<double>& angle) const {
-    for (std::size_t k = 0; k < film_journals_.size(); ++k) {
-      const double c = std::cos(angle[k]), s = std::sin(angle[k]);
-      const int iy = film_journals_[k].y, iz = film_journals_[k].z;
-      const double vy = v(iy), vz = v(iz);
-      v(iy) = c * vy - s * vz;
-      v(iz) = s * vy + c * vz;
-    }
+    for (std::size_t k = 0; k < film_journals_.size(); ++k) turn(angle[k], v(film_journals_[k].y), v(film_journals_[k].z));
     return v;
   }
 
@@ -541,8 +552,9 @@ class RunupProblem {
   // instead of 2.1 M with short films (started from IDA's v_Z, the short-film run failed
   // at 4.83 s once the rate test of solve_massless_velocities() was in). With the balance
   // at 0.1 of IDA's tolerance the start is, in the whip, a median 2 of IDA's velocity
-  // tolerances off at a new time and 0.5 at a later iterate (IDA's v_Z: 16 and 2). Extrapolated in y and z (which turn by ~0.1 rad
-  // per step) or to higher order (the iterates' noise), the start was worse than IDA's.
+  // tolerances off at a new time and 0.5 at a later iterate (IDA's v_Z: 16 and 2).
+  // Extrapolated in y and z (which turn by ~0.1 rad per step) or to higher order (the
+  // iterates' noise), the start was worse than IDA's.
   // Only solutions at accepted times enter: a retry at an earlier time drops the later ones.
   Eigen::VectorXd massless_start(double t, const Eigen::VectorXd& vz0, const std::vector<double>& angles) {
     if (last_solution_.v.size() == 0) return vz0;
@@ -590,9 +602,10 @@ class RunupProblem {
   // (issue #4): the film force on a massless journal depends on its velocity through
   // w = v - (Omega/2) x e; in the oil whip |w| is a small difference (3e-4 m/s against
   // |v| = 0.033 m/s at eps 0.925) and the force varies several-fold when w turns by tens of
-  // degrees (the pi-film's active arc sweeps the thin film). IDA accepts a Newton iterate by the size of its correction,
-  // so an accepted journal velocity could leave 15-30 N of the ~100 N balance unmet; the
-  // next predictor was then ~|w| off, and IDA's modified Newton (Jacobian frozen) diverged:
+  // degrees (the pi-film's active arc sweeps the thin film). IDA accepts a Newton iterate
+  // by the size of its correction, so an accepted journal velocity could leave 15-30 N of
+  // the ~100 N balance unmet; the next predictor was then ~|w| off, and IDA's modified
+  // Newton (Jacobian frozen) diverged:
   // at t = 4.316 s of the Laval run with short films the force's slope doubled within one
   // correction, the residual went -15 N -> +14 N for every step size down to h = 8e-11 s
   // (IDA_CONV_FAIL after 61839 steps, 1093 error-test and 3320 convergence failures). The
@@ -609,12 +622,7 @@ class RunupProblem {
       vz0(a) = y[iv(z_[a])];
       tol(a) = kMasslessAccuracy * (rtol_ * std::abs(vz0(a)) + velocity_tolerance_(z_[a]));
     }
-    // The massless rows of (D + Omega G) v + K q - external loads at y.
-    using Map = Eigen::Map<const Eigen::VectorXd>;
-    const Map q(y + iq(0), nf_), v(y + iv(0), nf_);
-    const Eigen::VectorXd structural = damping_ * v + state_.shaft_speed * (gyroscopic_ * v) + stiffness_ * q;
-    Eigen::VectorXd base_z(nz);
-    for (int a = 0; a < nz; ++a) base_z(a) = structural(z_[a]) - external_(free_[z_[a]]);
+    const Eigen::VectorXd base_z = massless_structural_load(y);
 
     const auto weighted = [&](const Eigen::VectorXd& dv) { return (dv.array() / tol.array()).abs().maxCoeff(); };
     const std::vector<double> angles = journal_angles(y);
@@ -686,16 +694,11 @@ class RunupProblem {
       // over its first 6 s, 19k with the blocks turned (12 s with short films: 300k and
       // 38k; 3.5 M balances and 2.1 M; the balance at 1e-2 of IDA's tolerance).
       for (std::size_t k = 0; k < film_journals_.size(); ++k) {
-        const double turn = angles[k] - jacobian_angles_[k], c = std::cos(turn), s = std::sin(turn);
+        // block := R block R^T: its columns turned, then its rows.
+        const double angle = angles[k] - jacobian_angles_[k];
         const int iy = film_journals_[k].y, iz = film_journals_[k].z;
-        Eigen::Matrix2d r, block;
-        r << c, -s, s, c;
-        block << a(iy, iy), a(iy, iz), a(iz, iy), a(iz, iz);
-        block = r * block * r.transpose();
-        a(iy, iy) = block(0, 0);
-        a(iy, iz) = block(0, 1);
-        a(iz, iy) = block(1, 0);
-        a(iz, iz) = block(1, 1);
+        for (int j : {iy, iz}) turn(angle, a(iy, j), a(iz, j));
+        for (int i : {iy, iz}) turn(angle, a(i, iy), a(i, iz));
       }
     }
     jacobian_angles_ = angles;

@@ -97,8 +97,7 @@ struct MasslessLimit {
   double extrapolated = 0.0, effect = 0.0;
 };
 MasslessLimit massless_limit(const Model& model, double mass, const std::string& channel = "journal_left.y") {
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = quiet();
   const auto recorded = [&](double m) {
     o.massless_mass = m;
     const RunupResult r = run_runup(model, o);
@@ -274,8 +273,7 @@ TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
 // 1.77. Without the rate test of the acceptance 0.0074 and 1.52 (not separated here).
 TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
   const Model model = laval_in_films({100.0, 2100.0, 2.0, 12.0, 6.0, 10000.0, ""});
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = quiet();
   o.record = false;
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
