@@ -1,6 +1,6 @@
 # whirl::core: units, case files, rotor FE model, films, bearings, assembled model.
 file(GLOB WHIRL_CORE_SOURCES CONFIGURE_DEPENDS
-  units/*.cc io/*.cc rotor/*.cc film/*.cc bearing/*.cc model/*.cc)
+  units/*.cc parallel/*.cc io/*.cc rotor/*.cc film/*.cc bearing/*.cc model/*.cc)
 add_library(whirl_core ${WHIRL_CORE_SOURCES})
 add_library(whirl::core ALIAS whirl_core)
 target_include_directories(whirl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

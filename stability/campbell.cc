@@ -5,40 +5,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
+
+#include "parallel/worker_threads.h"
 
 namespace whirl {
 namespace {
-
-// Runs task(i) for i in [0, count) on up to `threads` threads; task must not throw.
-void parallel_for(int count, int threads, const std::function<void(int)>& task) {
-  const int workers = std::clamp(threads, 1, std::max(count, 1));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < count; i = next++) task(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < workers; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-}
-
-// Runs chunk(begin, end) on up to `threads` threads over contiguous, nearly equal chunks of
-// [0, count), one chunk per thread; chunk must not throw.
-void parallel_chunks(int count, int threads, const std::function<void(int, int)>& chunk) {
-  const int workers = std::clamp(threads, 1, std::max(count, 1));
-  auto bound = [&](int w) { return static_cast<int>(static_cast<long>(count) * w / workers); };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(chunk, bound(w), bound(w + 1));
-  chunk(bound(0), bound(1));
-  for (std::thread& t : pool) t.join();
-}
 
 // Linearizes and solves at one speed; failures (exceptions, modal status) go to status.
 ModalResult solve_at(const Linearizer& linearize, double speed_hz,

@@ -198,8 +198,7 @@ EquilibriumResult solve_equilibrium(const Model& model, double shaft_speed,
         "max_halvings >= 0, load_steps >= 1");
   const StaticProblem p(model, shaft_speed, workspace);
   const ModelState base = initial ? *initial : model.rest_state();
-  if (base.q.size() != model.num_positions || base.ring_speed.size() != model.num_rings)
-    throw std::invalid_argument("solve_equilibrium: initial state does not match the model");
+  check_state_sizes(model, base, "solve_equilibrium: initial state");
   Eigen::VectorXd x0(p.size());
   {
     int i = 0;

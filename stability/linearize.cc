@@ -40,13 +40,7 @@ SparseMatrix strain_stiffness(const Model& model, int n) {
 LinearSystem linearize(const Model& model, const ModelState& state, ModelWorkspace& workspace,
                        const LinearizeOptions& options) {
   const int np = model.num_positions, nr = model.num_rings, n = np + nr;
-  if (state.q.size() != np || state.v.size() != np || state.ring_speed.size() != nr ||
-      state.ring_angle.size() != nr)
-    throw std::invalid_argument(fmt::format(
-        "linearize: state has q {}, v {}, ring_speed {}, ring_angle {} entries; expected {}, "
-        "{}, {}, {} (num_positions, num_rings)",
-        state.q.size(), state.v.size(), state.ring_speed.size(), state.ring_angle.size(), np,
-        np, nr, nr));
+  check_state_sizes(model, state, "linearize");
   if (!(options.penalty_stiffness > 0.0))
     throw std::invalid_argument(fmt::format(
         "linearize: penalty_stiffness = {:g} N/m; expected > 0", options.penalty_stiffness));

@@ -1,9 +1,10 @@
-# whirl::transient: SUNDIALS run-ups, speed profiles, recorders, spectrograms, onsets.
+# whirl::transient: SUNDIALS run-ups, speed profiles, recorders, spectrograms, onsets, and
+# the analyses that join them with stability/ (transient steady states, verify).
 file(GLOB WHIRL_TRANSIENT_SOURCES CONFIGURE_DEPENDS *.cc)
 add_library(whirl_transient ${WHIRL_TRANSIENT_SOURCES})
 add_library(whirl::transient ALIAS whirl_transient)
 target_include_directories(whirl_transient PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(whirl_transient PUBLIC whirl::core
+target_link_libraries(whirl_transient PUBLIC whirl::core whirl::stability
   PRIVATE SUNDIALS::ida SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolklu
           PkgConfig::FFTW3)

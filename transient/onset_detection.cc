@@ -143,4 +143,10 @@ Orbit extract_orbit(const Recording& r, const std::string& channel_y, const std:
   return orbit;
 }
 
+const WhirlEvent* first_onset(const RunupAnalysis& analysis) {
+  for (const WhirlEvent& e : analysis.events)
+    if (e.kind == WhirlEventKind::kOnset) return &e;
+  return nullptr;
+}
+
 }  // namespace whirl

@@ -64,6 +64,9 @@ struct RunupAnalysis {
 };
 RunupAnalysis analyze_runup(const Recording& recording, const Model& model, double sample_rate);
 
+// The first whirl onset event of an analysis, if any.
+const WhirlEvent* first_onset(const RunupAnalysis& analysis);
+
 struct Orbit {
   double speed_hz = 0.0;
   std::vector<double> time, y, z;

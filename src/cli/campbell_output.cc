@@ -8,7 +8,7 @@
 #include <iterator>
 #include <fstream>
 
-#include "linearizer.h"
+#include "transient/steady_state_linearizer.h"
 #include "list_option.h"
 #include "plot.h"
 
@@ -104,7 +104,7 @@ CampbellResult sweep_campbell(const CommandContext& context, const Model& model,
   options.progress = [&context](int done, int total) {
     context.progress(fmt::format("campbell: {}/{} speeds", done, total));
   };
-  CampbellResult result = run_campbell(make_linearizer(model), options);
+  CampbellResult result = run_campbell(make_linearizer(model, linearizer_options(model.spec.campbell)), options);
   context.end_progress();
   return result;
 }

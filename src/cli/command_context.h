@@ -14,8 +14,16 @@
 
 namespace whirl::cli {
 
-// DESIGN.md §5.
-enum ExitCode : int { kSuccess = 0, kVerifyFailed = 1, kBadInput = 2, kNumericalFailure = 3 };
+// The exit codes of DESIGN.md §5; besides, 4 for an exception no other code covers (a bug) and
+// 130 (128 + SIGINT, as shells report it) when SIGINT/SIGTERM stopped the work, results kept.
+enum ExitCode : int {
+  kSuccess = 0,
+  kVerifyFailed = 1,
+  kBadInput = 2,
+  kNumericalFailure = 3,
+  kInternalError = 4,
+  kInterrupted = 130,
+};
 
 // A numerical failure that ends a command with exit code 3 (after its results are written).
 struct NumericalFailure : std::runtime_error {

@@ -1,5 +1,6 @@
 // whirl: the command-line front end. Maps every failure to the exit codes of DESIGN.md §5:
-// 0 success, 1 verification failed, 2 bad input, 3 numerical failure.
+// 0 success, 1 verification failed, 2 bad input, 3 numerical failure (4 internal error, 130
+// interrupted: ExitCode in command_context.h).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include "film/reynolds_film.h"
 #include "io/case_reader.h"
 #include "stability/operating_point.h"
+#include "transient/steady_state_linearizer.h"
 
 namespace {
 
@@ -57,6 +59,8 @@ int main(int argc, char** argv) {
     return numerical_failure(e);
   } catch (const whirl::ReynoldsConvergenceError& e) {
     return numerical_failure(e);
+  } catch (const whirl::SteadyStateError& e) {
+    return numerical_failure(e);
   } catch (const NumericalFailure& e) {
     return numerical_failure(e);
   } catch (const std::invalid_argument& e) {
@@ -66,6 +70,6 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "whirl: internal error: {}\n", e.what());
-    return 4;
+    return kInternalError;
   }
 }

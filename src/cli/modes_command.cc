@@ -5,8 +5,8 @@
 
 #include "command_context.h"
 #include "commands.h"
-#include "linearizer.h"
 #include "stability/modal_solver.h"
+#include "transient/steady_state_linearizer.h"
 
 namespace whirl::cli {
 namespace {
@@ -20,7 +20,7 @@ int run_modes(const ModesOptions& o) {
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
   const Model model = build_model(spec);
-  const LinearSystem system = make_linearizer(model)()(o.speed_hz);
+  const LinearSystem system = make_linearizer(model, linearizer_options(model.spec.campbell))()(o.speed_hz);
   ModalOptions options;
   options.modes = spec.campbell.modes;
   const ModalResult result = solve_modes(system, options);

@@ -47,7 +47,7 @@ RunupExecution execute_runup(const CommandContext& context, const Model& model) 
 int runup_exit_code(const RunupResult& result) {
   switch (result.status) {
     case RunupStatus::kCompleted: return kSuccess;
-    case RunupStatus::kInterrupted: return 130;
+    case RunupStatus::kInterrupted: return kInterrupted;
     case RunupStatus::kFilmClosed:
     case RunupStatus::kSolverFailure: return kNumericalFailure;
   }

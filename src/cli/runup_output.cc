@@ -22,12 +22,6 @@ std::vector<std::string> ring_speed_channels(const Recording& r) {
 
 }  // namespace
 
-const WhirlEvent* first_onset(const RunupAnalysis& analysis) {
-  for (const WhirlEvent& e : analysis.events)
-    if (e.kind == WhirlEventKind::kOnset) return &e;
-  return nullptr;
-}
-
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis) {
   nlohmann::json onsets = nlohmann::json::array(), events = nlohmann::json::array();
   if (analysis) {

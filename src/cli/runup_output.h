@@ -17,9 +17,6 @@ namespace whirl::cli {
 
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
 
-// The first whirl onset event, if any.
-const WhirlEvent* first_onset(const RunupAnalysis& analysis);
-
 // spectrogram.dat and spectrogram.{png,svg}; extra_marks are gnuplot commands drawn on top
 // (verify marks the linear onset there).
 void write_spectrogram(const CommandContext& context, const RunupResult& result,

@@ -10,10 +10,11 @@
 #include "commands.h"
 #include "screen_designs.h"
 #include "screen_evaluation.h"
+#include "screen_json.h"
 #include "screen_output.h"
 #include "screen_runner.h"
 #include "stop_signal.h"
-#include "verify_analysis.h"
+#include "verify_output.h"
 
 namespace whirl::cli {
 namespace {
@@ -39,16 +40,17 @@ std::vector<std::string> design_sets(const CommonOptions& common, const std::vec
 nlohmann::json verify_best(const CommandContext& context, const ScreenTable& table, int count, int& exit_code) {
   nlohmann::json entries = nlohmann::json::array();
   for (size_t r = 0; r < table.ranking.size() && static_cast<int>(entries.size()) < count; ++r) {
-    const nlohmann::json& d = table.designs[table.ranking[r]];
-    if (d.value("status", "") != "ok" || stop_requested().load()) break;
-    const std::size_t index = d.value("index", std::size_t{0});
+    const ScreenDesign& d = table.designs[table.ranking[r]];
+    if (d.result.status != DesignStatus::kOk || stop_requested().load()) break;
+    const std::size_t index = d.index;
+    const nlohmann::json values = table.grid.values(index);
     CommonOptions options = context.options();
-    options.sets = d["overrides"].get<std::vector<std::string>>();
+    options.sets = d.overrides;
     options.json = false;
     options.out_dir = context.has_out() ? (context.out() / "verify_top" / fmt::format("design_{}", index)).string() : "";
     const CommandContext design_context(options);
-    nlohmann::json entry = {{"index", index}, {"rank", r + 1}, {"values", d["values"]}};
-    context.say(fmt::format("whirl screen: verify design #{} ({})", index, describe_values(table.grid, d["values"])));
+    nlohmann::json entry = {{"index", index}, {"rank", r + 1}, {"values", values}};
+    context.say(fmt::format("whirl screen: verify design #{} ({})", index, describe_values(table.grid, values)));
     int code = kNumericalFailure;
     try {
       const VerifyReport report = verify_model(design_context, build_model(design_context.read_case()));
@@ -69,6 +71,76 @@ nlohmann::json verify_best(const CommandContext& context, const ScreenTable& tab
   return entries;
 }
 
+// The circular baseline of the best design: from the grid if it holds it, else computed
+// (only after a complete screen).
+std::optional<ScreenBaseline> circular_baseline(const ScreenOptions& o, const ScreenGrid& grid,
+                                                const ScreenTable& table, bool complete,
+                                                const CommandContext& context) {
+  if (table.ranking.empty()) return std::nullopt;
+  const std::vector<std::string> circular = grid.circular_overrides(table.designs[table.ranking.front()].index);
+  if (circular.empty()) return std::nullopt;
+  const std::vector<std::string> sets = design_sets(o.common, circular);
+  const std::string key = design_key(sets);
+  const ScreenDesign* in_grid = nullptr;  // the last design with these overrides
+  for (const ScreenDesign& d : table.designs)
+    if (design_key(d.overrides) == key) in_grid = &d;
+  if (in_grid) return ScreenBaseline{*in_grid, true};
+  if (!complete) return std::nullopt;
+  context.say("whirl screen: circular baseline");
+  return ScreenBaseline{ScreenDesign{0, sets, evaluate_design(o.common.case_file, sets)}, false};
+}
+
+// Reads the journal: fills `finished` with the designs of an earlier run (same overrides) and
+// returns the others, to be computed.
+std::vector<std::size_t> resume(const ScreenOptions& o, const ScreenGrid& grid, const CommandContext& context,
+                                const ScreenJournal& journal, std::vector<std::optional<ScreenDesign>>& finished) {
+  int unreadable = 0;
+  const std::map<std::string, ScreenDesign> earlier = journal.load(unreadable);
+  if (unreadable > 0)
+    context.say(fmt::format("whirl screen: {} unreadable line(s) in {} ignored (cut by an interruption?)",
+                            unreadable, journal.path().string()));
+  std::vector<std::size_t> pending;
+  for (std::size_t d = 0; d < grid.size(); ++d) {
+    const auto found = earlier.find(design_key(design_sets(o.common, grid.overrides(d))));
+    if (found == earlier.end()) {
+      pending.push_back(d);
+      continue;
+    }
+    finished[d] = found->second;
+    finished[d]->index = d;
+  }
+  return pending;
+}
+
+struct ScreenCounts {
+  std::size_t computed = 0, skipped = 0, failed = 0, invalid = 0;
+};
+
+// The summary of DESIGN.md §5 but for processes, threads and wall_time_s.
+nlohmann::json screen_summary(const std::string& case_name, const ScreenTable& table, const ScreenCounts& counts,
+                              bool interrupted, const nlohmann::json& verified) {
+  const ScreenGrid& grid = table.grid;
+  nlohmann::json dimensions = nlohmann::json::array();
+  for (const ScreenDimension& d : grid.dimensions())
+    dimensions.push_back({{"name", d.name}, {"keys", d.keys}, {"values", d.shown}});
+  nlohmann::json ranking = nlohmann::json::array();
+  for (std::size_t p : table.ranking) ranking.push_back(table.designs[p].index);
+  return {{"case", case_name},
+          {"dimensions", dimensions},
+          {"designs", screen_designs_json(table)},
+          {"ranking", ranking},
+          {"best", ranking.empty() ? nlohmann::json(nullptr) : ranking.front()},
+          {"baseline", screen_baseline_json(table)},
+          {"total", grid.size()},
+          {"computed", counts.computed},
+          {"skipped", counts.skipped},
+          {"failed", counts.failed},
+          {"invalid", counts.invalid},
+          {"remaining", grid.size() - table.designs.size()},
+          {"interrupted", interrupted},
+          {"verify_top", verified}};
+}
+
 int run_screen(const ScreenOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   // Every rank reads the case and builds the same grid; bad input ends them all alike.
@@ -86,27 +158,12 @@ int run_screen(const ScreenOptions& o) {
   install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
 
   // Resume: the designs of an earlier run with the same overrides are not computed again.
-  std::vector<std::optional<nlohmann::json>> lines(grid.size());
+  std::vector<std::optional<ScreenDesign>> finished(grid.size());
   std::vector<std::size_t> pending;
   std::optional<ScreenJournal> journal;
   try {
     journal.emplace(context.has_out() ? context.out() / "screen_designs.jsonl" : std::filesystem::path());
-    int unreadable = 0;
-    const std::map<std::string, nlohmann::json> finished = journal->load(unreadable);
-    if (unreadable > 0)
-      context.say(fmt::format("whirl screen: {} unreadable line(s) in {} ignored (cut by an interruption?)",
-                              unreadable, journal->path().string()));
-    for (std::size_t d = 0; d < grid.size(); ++d) {
-      const auto found = finished.find(design_key(design_sets(o.common, grid.overrides(d))));
-      if (found == finished.end()) {
-        pending.push_back(d);
-        continue;
-      }
-      nlohmann::json line = found->second;
-      line["index"] = d;
-      line["values"] = grid.values(d);
-      lines[d] = std::move(line);
-    }
+    pending = resume(o, grid, context, *journal, finished);
   } catch (...) {
     processes.run({}, 1, task, {});  // the other ranks must not wait for designs
     throw;
@@ -117,85 +174,40 @@ int run_screen(const ScreenOptions& o) {
                           processes.size() > 1 ? fmt::format(", {} MPI ranks", processes.size()) : ""));
 
   std::size_t computed = 0, failures = 0;
-  const auto sink = [&](std::size_t d, nlohmann::json result) {
-    nlohmann::json line = {{"index", d}, {"values", grid.values(d)},
-                           {"overrides", design_sets(o.common, grid.overrides(d))}};
-    line.update(result);
-    journal->append(line);
+  const auto sink = [&](std::size_t d, ScreenDesignResult result) {
+    ScreenDesign design{d, design_sets(o.common, grid.overrides(d)), std::move(result)};
+    journal->append(design_line(grid, design));
     ++computed;
-    if (line["status"] != "ok") {
+    if (design.result.status != DesignStatus::kOk) {
       ++failures;
-      context.say(fmt::format("whirl screen: design #{} ({}) {}: {}", d, describe_values(grid, line["values"]),
-                              line["status"].get<std::string>(), line["message"].get<std::string>()));
+      context.say(fmt::format("whirl screen: design #{} ({}) {}: {}", d, describe_values(grid, grid.values(d)),
+                              to_string(design.result.status), design.result.message));
     }
-    lines[d] = std::move(line);
+    finished[d] = std::move(design);
     context.progress(fmt::format("screen: {}/{} designs ({} failed)", skipped + computed, grid.size(), failures));
   };
   const bool complete = processes.run(pending, o.common.threads, task, sink);
   context.end_progress();
 
-  ScreenTable table{grid, {}, {}, nullptr};
-  std::map<std::string, std::size_t> by_key;
-  for (const auto& line : lines)
-    if (line) {
-      by_key[design_key(line->at("overrides"))] = table.designs.size();
-      table.designs.push_back(*line);
-    }
+  ScreenTable table{grid, {}, {}, std::nullopt};
+  for (auto& design : finished)
+    if (design) table.designs.push_back(std::move(*design));
   table.ranking = rank_designs(table.designs);
-
-  // The circular baseline of the best design: from the grid if it holds it, else computed.
-  if (!table.ranking.empty()) {
-    const std::size_t best = table.designs[table.ranking.front()].value("index", std::size_t{0});
-    const std::vector<std::string> circular = grid.circular_overrides(best);
-    if (!circular.empty()) {
-      const std::vector<std::string> sets = design_sets(o.common, circular);
-      if (const auto found = by_key.find(design_key(sets)); found != by_key.end()) {
-        table.baseline = table.designs[found->second];
-      } else if (complete) {
-        context.say("whirl screen: circular baseline");
-        table.baseline = evaluate_design(o.common.case_file, sets);
-        table.baseline["overrides"] = sets;
-      }
-    }
-  }
+  table.baseline = circular_baseline(o, grid, table, complete, context);
 
   int exit_code = kSuccess;
   nlohmann::json verified = nlohmann::json::array();
   if (complete && o.verify_top > 0) verified = verify_best(context, table, o.verify_top, exit_code);
 
-  std::size_t failed = 0, invalid = 0;
-  for (const nlohmann::json& d : table.designs) {
-    failed += d["status"] == "failed";
-    invalid += d["status"] == "invalid";
+  ScreenCounts counts{computed, skipped, 0, 0};
+  for (const ScreenDesign& d : table.designs) {
+    counts.failed += d.result.status == DesignStatus::kFailed;
+    counts.invalid += d.result.status == DesignStatus::kInvalid;
   }
-  nlohmann::json dimensions = nlohmann::json::array();
-  for (const ScreenDimension& d : grid.dimensions())
-    dimensions.push_back({{"name", d.name}, {"keys", d.keys}, {"values", d.shown}});
-  nlohmann::json ranking = nlohmann::json::array();
-  for (std::size_t p : table.ranking) ranking.push_back(table.designs[p]["index"]);
-  nlohmann::json baseline = table.baseline;
-  if (baseline.is_object()) {
-    baseline.erase("speeds_hz");
-    baseline.erase("min_damping_curve");
-  }
-  const nlohmann::json summary = {
-      {"case", base.name},
-      {"dimensions", dimensions},
-      {"designs", screen_designs_json(table)},
-      {"ranking", ranking},
-      {"best", ranking.empty() ? nlohmann::json(nullptr) : ranking.front()},
-      {"baseline", baseline},
-      {"total", grid.size()},
-      {"computed", computed},
-      {"skipped", skipped},
-      {"failed", failed},
-      {"invalid", invalid},
-      {"remaining", grid.size() - table.designs.size()},
-      {"interrupted", !complete},
-      {"processes", processes.size()},
-      {"threads", o.common.threads},
-      {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
-      {"verify_top", verified}};
+  nlohmann::json summary = screen_summary(base.name, table, counts, !complete, verified);
+  summary["processes"] = processes.size();
+  summary["threads"] = o.common.threads;
+  summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (context.has_out()) {
     write_screen_csv(context.out(), table);
     write_screen_map(context.out(), table, base.name);
@@ -203,13 +215,13 @@ int run_screen(const ScreenOptions& o) {
   }
   if (!o.common.json && !o.common.quiet)
     fmt::print("{}: {} of {} designs (computed {}, done before {}, failed {}, invalid {}){}\n{}", base.name,
-               table.designs.size(), grid.size(), computed, skipped, failed, invalid,
+               table.designs.size(), grid.size(), computed, skipped, counts.failed, counts.invalid,
                complete ? "" : " - interrupted, rerun the same command to resume",
                describe_screen(table, kShownDesigns));
   context.finish("screen", summary);
-  if (!complete) return 130;  // as an interrupted run-up
+  if (!complete) return kInterrupted;  // as an interrupted run-up
   if (exit_code != kSuccess) return exit_code;
-  return failed + invalid == table.designs.size() ? kNumericalFailure : kSuccess;
+  return counts.failed + counts.invalid == table.designs.size() ? kNumericalFailure : kSuccess;
 }
 
 }  // namespace

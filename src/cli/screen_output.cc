@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "plot.h"
+#include "screen_json.h"
 
 namespace whirl::cli {
 namespace {
@@ -27,9 +28,23 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string csv_number(const nlohmann::json& v) { return v.is_number() ? fmt::format("{}", v.get<double>()) : ""; }
+std::string csv_number(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
 
-bool is_ok(const nlohmann::json& d) { return d.value("status", "") == "ok"; }
+bool is_ok(const ScreenDesign& d) { return d.result.status == DesignStatus::kOk; }
+
+// A journal line without the damping curve (for the summary).
+nlohmann::json line_without_curve(const ScreenGrid& grid, const ScreenDesign& d) {
+  nlohmann::json line = design_line(grid, d);
+  line.erase("speeds_hz");
+  line.erase("min_damping_curve");
+  return line;
+}
+
+std::vector<int> ranks(const ScreenTable& table) {
+  std::vector<int> rank(table.designs.size());
+  for (size_t r = 0; r < table.ranking.size(); ++r) rank[table.ranking[r]] = static_cast<int>(r) + 1;
+  return rank;
+}
 
 // gnuplot tics "('2' 0, '3' 1, ...)" of a dimension's values at their indices.
 std::string tics(const ScreenDimension& d) {
@@ -59,36 +74,43 @@ std::string describe_values(const ScreenGrid& grid, const nlohmann::json& values
 }
 
 nlohmann::json screen_designs_json(const ScreenTable& table) {
-  std::vector<int> rank(table.designs.size());
-  for (size_t r = 0; r < table.ranking.size(); ++r) rank[table.ranking[r]] = static_cast<int>(r) + 1;
+  const std::vector<int> rank = ranks(table);
   nlohmann::json designs = nlohmann::json::array();
   for (size_t i = 0; i < table.designs.size(); ++i) {
-    nlohmann::json d = table.designs[i];
-    d.erase("speeds_hz");
-    d.erase("min_damping_curve");
+    nlohmann::json d = line_without_curve(table.grid, table.designs[i]);
     d["rank"] = rank[i];
     designs.push_back(std::move(d));
   }
   return designs;
 }
 
+nlohmann::json screen_baseline_json(const ScreenTable& table) {
+  if (!table.baseline) return nullptr;
+  nlohmann::json line = line_without_curve(table.grid, table.baseline->design);
+  if (!table.baseline->in_grid) {
+    line.erase("index");
+    line.erase("values");
+  }
+  return line;
+}
+
 void write_screen_csv(const std::filesystem::path& dir, const ScreenTable& table) {
-  std::vector<int> rank(table.designs.size());
-  for (size_t r = 0; r < table.ranking.size(); ++r) rank[table.ranking[r]] = static_cast<int>(r) + 1;
+  const std::vector<int> rank = ranks(table);
   std::ofstream csv(dir / "screen.csv");
   csv << "design,rank";
   for (const ScreenDimension& d : table.grid.dimensions()) csv << "," << csv_field(d.name);
   csv << ",status,stable,onset speed [Hz],onset frequency [Hz],min damping ratio [-],"
          "min damping speed [Hz],wall time [s],message\n";
   for (size_t i = 0; i < table.designs.size(); ++i) {
-    const nlohmann::json& d = table.designs[i];
-    csv << d.value("index", 0) << "," << rank[i];
-    for (const ScreenDimension& dim : table.grid.dimensions()) csv << "," << csv_field(show(d["values"][dim.name]));
-    csv << "," << d.value("status", "") << "," << (d.value("stable", false) ? "yes" : "no") << ","
-        << csv_number(d["onset_speed_hz"]) << "," << csv_number(d.value("onset_frequency_hz", nlohmann::json()))
-        << "," << csv_number(d["min_damping_ratio"]) << "," << csv_number(d["min_damping_speed_hz"]) << ","
-        << csv_number(d.value("wall_time_s", nlohmann::json())) << ","
-        << csv_field(d.value("message", "")) << "\n";
+    const ScreenDesign& d = table.designs[i];
+    const ScreenDesignResult& r = d.result;
+    const nlohmann::json values = table.grid.values(d.index);
+    csv << d.index << "," << rank[i];
+    for (const ScreenDimension& dim : table.grid.dimensions()) csv << "," << csv_field(show(values[dim.name]));
+    csv << "," << to_string(r.status) << "," << (r.stable ? "yes" : "no") << "," << csv_number(r.onset_speed_hz)
+        << "," << csv_number(r.onset_frequency_hz) << "," << csv_number(r.min_damping_ratio) << ","
+        << csv_number(r.min_damping_speed_hz) << "," << csv_number(r.wall_time_s) << ","
+        << csv_field(r.message) << "\n";
   }
 }
 
@@ -104,13 +126,13 @@ void write_screen_map(const std::filesystem::path& dir, const ScreenTable& table
   std::vector<long> cell(static_cast<size_t>(nx * ny), -1);
   double low = std::numeric_limits<double>::infinity(), top = -low;
   for (size_t p : table.ranking) {
-    const nlohmann::json& d = table.designs[p];
-    const std::vector<int> c = grid.coordinates(d.value("index", std::size_t{0}));
+    const ScreenDesign& d = table.designs[p];
+    const std::vector<int> c = grid.coordinates(d.index);
     long& best = cell[static_cast<size_t>(c[xd] * ny + (yd < 0 ? 0 : c[yd]))];
     if (best < 0) best = static_cast<long>(p);
-    if (d.contains("speeds_hz") && !d["speeds_hz"].empty()) {
-      low = std::min(low, d["speeds_hz"].front().get<double>());
-      top = std::max(top, d["speeds_hz"].back().get<double>());
+    if (!d.result.speeds_hz.empty()) {
+      low = std::min(low, d.result.speeds_hz.front());
+      top = std::max(top, d.result.speeds_hz.back());
     }
   }
   std::string marks;
@@ -123,14 +145,14 @@ void write_screen_map(const std::filesystem::path& dir, const ScreenTable& table
       for (int y = 0; y < ny; ++y) {
         double value = std::nan("");
         if (const long p = cell[static_cast<size_t>(x * ny + y)]; p >= 0) {
-          const nlohmann::json& d = table.designs[static_cast<size_t>(p)];
+          const ScreenDesign& d = table.designs[static_cast<size_t>(p)];
           if (!is_ok(d)) {
             marks += fmt::format("set label 'x' at {},{} center front\n", x, y);
-          } else if (d.value("stable", false)) {
+          } else if (d.result.stable) {
             value = top;
             marks += fmt::format("set label 'S' at {},{} center front font ',14'\n", x, y);
-          } else if (d["onset_speed_hz"].is_number()) {
-            value = d["onset_speed_hz"].get<double>();
+          } else if (d.result.onset_speed_hz) {
+            value = *d.result.onset_speed_hz;
           }
         }
         dat << fmt::format("{} {} {}\n", x, y, value);
@@ -162,25 +184,26 @@ set palette rgb 33,13,10
 
 void write_screen_damping(const std::filesystem::path& dir, const ScreenTable& table,
                           const std::string& case_name, int count) {
-  std::vector<std::pair<std::string, const nlohmann::json*>> curves;
+  std::vector<std::pair<std::string, const ScreenDesignResult*>> curves;
   for (size_t p : table.ranking) {
-    const nlohmann::json& d = table.designs[p];
+    const ScreenDesign& d = table.designs[p];
     if (static_cast<int>(curves.size()) == count || !is_ok(d)) break;
-    curves.emplace_back(fmt::format("#{} {}", d.value("index", 0), describe_values(table.grid, d["values"])), &d);
+    curves.emplace_back(fmt::format("#{} {}", d.index, describe_values(table.grid, table.grid.values(d.index))),
+                        &d.result);
   }
-  const bool baseline = table.baseline.is_object() && is_ok(table.baseline);
-  if (baseline) curves.emplace_back("circular baseline", &table.baseline);
+  const bool baseline = table.baseline && is_ok(table.baseline->design);
+  if (baseline) curves.emplace_back("circular baseline", &table.baseline->design.result);
   if (curves.empty()) return;
   std::string plot;
   {
     std::ofstream dat(dir / "screen_damping.dat");
     dat << "# one block per design: speed [Hz], least damping ratio over the modes [-]\n";
     for (size_t i = 0; i < curves.size(); ++i) {
-      const nlohmann::json& d = *curves[i].second;
+      const ScreenDesignResult& d = *curves[i].second;
       dat << "# " << curves[i].first << "\n";
-      for (size_t k = 0; k < d["speeds_hz"].size(); ++k)
-        if (d["min_damping_curve"][k].is_number())
-          dat << fmt::format("{} {}\n", d["speeds_hz"][k].get<double>(), d["min_damping_curve"][k].get<double>());
+      for (size_t k = 0; k < d.speeds_hz.size(); ++k)
+        if (k < d.min_damping_curve.size() && !std::isnan(d.min_damping_curve[k]))
+          dat << fmt::format("{} {}\n", d.speeds_hz[k], d.min_damping_curve[k]);
       dat << "\n\n";
       const bool last = baseline && i + 1 == curves.size();
       plot += fmt::format("{}'screen_damping.dat' index {} u 1:2 w l lw {} {} t {}", i == 0 ? "plot " : ", \\\n  ",
@@ -203,19 +226,21 @@ std::string describe_screen(const ScreenTable& table, int rows) {
   const size_t shown = std::min(table.ranking.size(), static_cast<size_t>(rows));
   size_t width = 6;
   for (size_t r = 0; r < shown; ++r)
-    width = std::max(width, describe_values(table.grid, table.designs[table.ranking[r]]["values"]).size());
+    width = std::max(width,
+                     describe_values(table.grid, table.grid.values(table.designs[table.ranking[r]].index)).size());
   std::string text = fmt::format("{:>4} {:>6}  {:<{}} {:>12} {:>10} {:>12}  {}\n", "rank", "design", "values", width,
                                  "onset [Hz]", "min zeta", "at [Hz]", "status");
   for (size_t r = 0; r < shown; ++r) {
-    const nlohmann::json& d = table.designs[table.ranking[r]];
-    const auto num = [](const nlohmann::json& v, const char* none) {
-      return v.is_number() ? fmt::format("{:.5g}", v.get<double>()) : std::string(none);
+    const ScreenDesign& d = table.designs[table.ranking[r]];
+    const ScreenDesignResult& result = d.result;
+    const auto num = [](const std::optional<double>& v, const char* none) {
+      return v ? fmt::format("{:.5g}", *v) : std::string(none);
     };
-    text += fmt::format("{:>4} {:>6}  {:<{}} {:>12} {:>10} {:>12}  {}{}\n", r + 1, d.value("index", 0),
-                        describe_values(table.grid, d["values"]), width, num(d["onset_speed_hz"], is_ok(d) ? "stable" : "-"),
-                        num(d["min_damping_ratio"], "-"), num(d["min_damping_speed_hz"], "-"),
-                        d.value("status", ""),
-                        d.value("message", "").empty() ? "" : ": " + d.value("message", "").substr(0, 100));
+    text += fmt::format("{:>4} {:>6}  {:<{}} {:>12} {:>10} {:>12}  {}{}\n", r + 1, d.index,
+                        describe_values(table.grid, table.grid.values(d.index)), width,
+                        num(result.onset_speed_hz, is_ok(d) ? "stable" : "-"), num(result.min_damping_ratio, "-"),
+                        num(result.min_damping_speed_hz, "-"), to_string(result.status),
+                        result.message.empty() ? "" : ": " + result.message.substr(0, 100));
   }
   return text;
 }

@@ -7,22 +7,35 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "screen_designs.h"
+#include "stability/screen_design.h"
 
 namespace whirl::cli {
 
+// The circular baseline of the best design: a design of the grid, or computed on its own
+// (then without an index and values in the JSON).
+struct ScreenBaseline {
+  ScreenDesign design;
+  bool in_grid = false;
+};
+
 struct ScreenTable {
   const ScreenGrid& grid;
-  std::vector<nlohmann::json> designs;  // finished designs (journal lines), by index
-  std::vector<std::size_t> ranking;     // positions into designs, best first
-  nlohmann::json baseline;              // the circular baseline of the best design, or null
+  std::vector<ScreenDesign> designs;   // finished designs, by index
+  std::vector<std::size_t> ranking;    // positions into designs, best first
+  std::optional<ScreenBaseline> baseline;
 };
 
 // designs[] of the summary: each line without its damping curve, with its "rank" (1 best).
 nlohmann::json screen_designs_json(const ScreenTable& table);
+
+// The summary's baseline: its journal line (index and values only if in the grid) without
+// the damping curve; null without a baseline.
+nlohmann::json screen_baseline_json(const ScreenTable& table);
 
 // screen.csv: one row per finished design, by index, with the swept values and the margins.
 void write_screen_csv(const std::filesystem::path& dir, const ScreenTable& table);

@@ -13,6 +13,8 @@
 
 #include "command_context.h"
 #include "io/input_error.h"
+#include "parallel/worker_threads.h"
+#include "screen_json.h"
 #include "stop_signal.h"
 
 #ifdef WHIRL_WITH_MPI
@@ -52,7 +54,7 @@ class Dispenser {
 class Delivery {
  public:
   Delivery(const DesignSink& sink, Dispenser& dispenser) : sink_(sink), dispenser_(dispenser) {}
-  void deliver(std::size_t design, nlohmann::json result) {
+  void deliver(std::size_t design, ScreenDesignResult result) {
     const std::lock_guard lock(mutex_);
     sink_(design, std::move(result));
     ++count_;
@@ -88,13 +90,6 @@ void take_designs(Dispenser& dispenser, Delivery& delivery, const DesignTask& ta
   });
 }
 
-std::vector<std::thread> start_threads(int count, Dispenser& dispenser, Delivery& delivery,
-                                       const DesignTask& task) {
-  std::vector<std::thread> pool;
-  for (int t = 0; t < count; ++t) pool.emplace_back([&] { take_designs(dispenser, delivery, task); });
-  return pool;
-}
-
 #ifdef WHIRL_WITH_MPI
 constexpr int kResultTag = 1;  // worker -> rank 0: the last result (empty the first time)
 constexpr int kAssignTag = 2;  // rank 0 -> worker: a design index, or -1 for stop
@@ -119,7 +114,7 @@ void dispatch(int workers, Dispenser& dispenser, Delivery& delivery) {
     if (length > 0)
       delivery.guarded([&] {
         nlohmann::json message = nlohmann::json::parse(buffer);
-        delivery.deliver(message.at("design").get<std::size_t>(), std::move(message.at("result")));
+        delivery.deliver(message.at("design").get<std::size_t>(), design_result_from_json(message.at("result")));
       });
     const auto next = dispenser.take();
     const long long reply = next ? static_cast<long long>(*next) : -1;
@@ -136,13 +131,14 @@ void serve(const DesignTask& task) {
     long long design = -1;
     MPI_Recv(&design, 1, MPI_LONG_LONG, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (design < 0) return;
-    nlohmann::json result;
+    ScreenDesignResult result;
     try {
       result = task(static_cast<std::size_t>(design));
     } catch (const std::exception& e) {
-      result = {{"status", "failed"}, {"message", e.what()}, {"stable", false}};
+      result.status = DesignStatus::kFailed;
+      result.message = e.what();
     }
-    message = nlohmann::json{{"design", design}, {"result", std::move(result)}}.dump();
+    message = nlohmann::json{{"design", design}, {"result", design_result_json(result)}}.dump();
   }
 }
 #endif
@@ -178,31 +174,31 @@ bool ScreenProcesses::run(const std::vector<std::size_t>& pending, int threads, 
                           const DesignSink& sink) {
   Dispenser dispenser(pending);
   Delivery delivery(sink, dispenser);
-  std::vector<std::thread> pool;
 #ifdef WHIRL_WITH_MPI
   if (mpi_) {
-    if (rank_ == 0) {
-      pool = start_threads(threads, dispenser, delivery, task);
-      dispatch(size_ - 1, dispenser, delivery);
-    } else {
+    // Rank 0: `threads` workers and the dispatcher on the main thread; the others serve.
+    if (rank_ == 0)
+      run_workers(threads + 1, [&](int w) {
+        if (w == 0)
+          dispatch(size_ - 1, dispenser, delivery);
+        else
+          take_designs(dispenser, delivery, task);
+      });
+    else
       serve(task);
-    }
-    for (std::thread& t : pool) t.join();
     MPI_Finalize();
     ended_ = true;
     return delivery.finish() == pending.size();
   }
 #endif
-  pool = start_threads(threads - 1, dispenser, delivery, task);
-  take_designs(dispenser, delivery, task);
-  for (std::thread& t : pool) t.join();
+  run_workers(threads, [&](int) { take_designs(dispenser, delivery, task); });
   return delivery.finish() == pending.size();
 }
 
 ScreenJournal::ScreenJournal(std::filesystem::path path) : path_(std::move(path)) {}
 
-std::map<std::string, nlohmann::json> ScreenJournal::load(int& unreadable) const {
-  std::map<std::string, nlohmann::json> lines;
+std::map<std::string, ScreenDesign> ScreenJournal::load(int& unreadable) const {
+  std::map<std::string, ScreenDesign> lines;
   unreadable = 0;
   if (path_.empty()) return lines;
   std::ifstream in(path_);
@@ -215,8 +211,16 @@ std::map<std::string, nlohmann::json> ScreenJournal::load(int& unreadable) const
       ++unreadable;
       continue;
     }
-    const std::string key = design_key(line["overrides"]);  // before line is moved
-    lines[key] = std::move(line);
+    ScreenDesign design;
+    for (const auto& o : line["overrides"])
+      design.overrides.push_back(o.is_string() ? o.get<std::string>() : o.dump());
+    try {
+      design.result = design_result_from_json(line);
+    } catch (const nlohmann::json::exception&) {  // a key of the wrong type
+      ++unreadable;
+      continue;
+    }
+    lines[design_key(design.overrides)] = std::move(design);
   }
   return lines;
 }
@@ -243,12 +247,6 @@ std::string design_key(const std::vector<std::string>& overrides) {
   std::string key;
   for (const std::string& o : overrides) key += o + '\n';
   return key;
-}
-
-std::string design_key(const nlohmann::json& overrides) {
-  std::vector<std::string> list;
-  for (const auto& o : overrides) list.push_back(o.is_string() ? o.get<std::string>() : o.dump());
-  return design_key(list);
 }
 
 }  // namespace whirl::cli

@@ -15,12 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "stability/screen_design.h"
+
 namespace whirl::cli {
 
 // Evaluates one design; must not throw for the design's own failures (they are results).
-using DesignTask = std::function<nlohmann::json(std::size_t design)>;
+using DesignTask = std::function<ScreenDesignResult(std::size_t design)>;
 // Receives each result on rank 0; calls are serialized.
-using DesignSink = std::function<void(std::size_t design, nlohmann::json result)>;
+using DesignSink = std::function<void(std::size_t design, ScreenDesignResult result)>;
 
 // The processes of a screen. Without mpirun (or with one rank) a single process; under
 // mpirun with more ranks an MPI session (MPI_Init_thread .. MPI_Finalize) in an MPI build,
@@ -58,9 +60,9 @@ class ScreenProcesses {
 class ScreenJournal {
  public:
   explicit ScreenJournal(std::filesystem::path path);
-  // The lines of an earlier run by design_key(overrides); unreadable lines (a line cut by an
-  // interruption) are left out and counted in `unreadable`.
-  std::map<std::string, nlohmann::json> load(int& unreadable) const;
+  // The designs of an earlier run by design_key(overrides), their index not set; unreadable
+  // lines (a line cut by an interruption) are left out and counted in `unreadable`.
+  std::map<std::string, ScreenDesign> load(int& unreadable) const;
   // Appends and flushes one line (opening the file on first use).
   void append(const nlohmann::json& line);
   const std::filesystem::path& path() const { return path_; }
@@ -73,6 +75,5 @@ class ScreenJournal {
 
 // The identity of a design for resuming: all its --set overrides, in order.
 std::string design_key(const std::vector<std::string>& overrides);
-std::string design_key(const nlohmann::json& overrides);
 
 }  // namespace whirl::cli

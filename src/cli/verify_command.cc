@@ -4,7 +4,7 @@
 
 #include "command_context.h"
 #include "commands.h"
-#include "verify_analysis.h"
+#include "verify_output.h"
 
 namespace whirl::cli {
 namespace {

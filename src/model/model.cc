@@ -1,7 +1,10 @@
 // Model: workspaces, the rest state, bearing and unbalance loads.
 #include "model/model.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <stdexcept>
 
 namespace whirl {
 
@@ -35,15 +38,46 @@ BearingInput bearing_input(const BearingPlacement& p, const ModelState& s) {
   return in;
 }
 
-void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
-                              Eigen::Ref<Eigen::VectorXd> f,
-                              Eigen::Ref<Eigen::VectorXd> torque) const {
-  for (std::size_t b = 0; b < bearings.size(); ++b) {
-    const BearingPlacement& p = bearings[b];
+namespace {
+
+// The bearing loads of every bearing, or of those with (*include)[b].
+void sum_bearing_loads(const Model& model, const ModelState& s, ModelWorkspace& ws,
+                       Eigen::Ref<Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> torque,
+                       const std::vector<bool>* include) {
+  for (std::size_t b = 0; b < model.bearings.size(); ++b) {
+    if (include && !(*include)[b]) continue;
+    const BearingPlacement& p = model.bearings[b];
     const BearingOutput out = p.bearing->evaluate(bearing_input(p, s), *ws.bearings[b]);
     for (std::size_t i = 0; i < p.dofs.size(); ++i) f(p.dofs[i]) += out.force(i);
     if (p.ring >= 0) torque(p.ring) += out.ring_torque;
   }
+}
+
+}  // namespace
+
+void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
+                              Eigen::Ref<Eigen::VectorXd> f,
+                              Eigen::Ref<Eigen::VectorXd> torque) const {
+  sum_bearing_loads(*this, s, ws, f, torque, nullptr);
+}
+
+void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
+                              Eigen::Ref<Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> torque,
+                              const std::vector<bool>& include) const {
+  if (include.size() != bearings.size())
+    throw std::invalid_argument(fmt::format(
+        "add_bearing_loads: include has {} entries; expected {} (one per bearing)",
+                                            include.size(), bearings.size()));
+  sum_bearing_loads(*this, s, ws, f, torque, &include);
+}
+
+void check_state_sizes(const Model& model, const ModelState& s, std::string_view who) {
+  if (s.q.size() != model.num_positions || s.v.size() != model.num_positions ||
+      s.ring_speed.size() != model.num_rings || s.ring_angle.size() != model.num_rings)
+    throw std::invalid_argument(fmt::format(
+        "{}: state has q {}, v {}, ring_speed {}, ring_angle {} entries; expected {} positions "
+        "and {} rings", who, s.q.size(), s.v.size(), s.ring_speed.size(), s.ring_angle.size(),
+        model.num_positions, model.num_rings));
 }
 
 // The unbalance mass sits at r (cos psi, sin psi) from the shaft centre, psi = phi + phase;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "bearing/bearing.h"
@@ -49,10 +50,17 @@ struct Model {
   // Adds the bearing forces to f (size num_positions) and the ring torques to torque.
   void add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
                          Eigen::Ref<Eigen::VectorXd> torque) const;
+  // The same for the bearings b with include[b] only (include has one entry per bearing).
+  void add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
+                         Eigen::Ref<Eigen::VectorXd> torque, const std::vector<bool>& include) const;
   // Unbalance forces at shaft angle phi and speed omega (rad/s), added to f.
   void add_unbalance_loads(double shaft_angle, double omega, double omega_dot,
                            Eigen::Ref<Eigen::VectorXd> f) const;
 };
+
+// Throws std::invalid_argument, naming `who` and the sizes, unless q and v have
+// num_positions entries and ring_speed and ring_angle num_rings.
+void check_state_sizes(const Model& model, const ModelState& state, std::string_view who);
 
 // The bearing's local input in a model state: positions and velocities of its DOFs, ring
 // speed and angle, shaft speed and angle.

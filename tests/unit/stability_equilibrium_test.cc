@@ -116,9 +116,10 @@ TEST(Equilibrium, WarmStartsSucceedOverTheLavalSweep) {
   // The shipped Laval case (Reynolds films 48 x 12, smooth cavitation) over its [campbell]
   // speeds, 50-2000 Hz in 100 steps, swept by run_campbell on two threads with one
   // EquilibriumLinearizer per worker and per refined crossing, as `whirl campbell` does
-  // (src/cli/linearizer.cc). Neighbouring speeds differ by <= 40 % here and the equilibrium
-  // moves smoothly with speed, so every call but each linearizer's first must converge from
-  // the previous equilibrium; a fallback to rest would mean the warm path is broken.
+  // (transient/steady_state_linearizer.cc). Neighbouring speeds differ by <= 40 % here and
+  // the equilibrium moves smoothly with speed, so every call but each linearizer's first must
+  // converge from the previous equilibrium; a fallback to rest would mean the warm path is
+  // broken.
   const Model model = build_model(read_case(WHIRL_SOURCE_DIR "/cases/laval_circular.toml"));
   std::mutex mutex;
   std::vector<std::shared_ptr<EquilibriumLinearizer>> linearizers;

@@ -1,26 +1,20 @@
-// The verify comparison of one model (Campbell onset against run-up onset, DESIGN.md §4.10),
-// shared by `whirl verify` and `whirl screen --verify-top`.
+// `whirl verify` on one model, shared by `whirl verify` and `whirl screen --verify-top`: the
+// Campbell sweep and the run-up of the model, their comparison (compare_onsets,
+// transient/verify_onsets.h), the summary of DESIGN.md §5, the figures and the exit code.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
-#include <limits>
-#include <optional>
 #include <string>
 
 #include "command_context.h"
 #include "model/model.h"
+#include "transient/verify_onsets.h"
 
 namespace whirl::cli {
 
-struct VerifyOutcome {
-  std::optional<double> linear_speed, linear_frequency, runup_speed, runup_frequency;
-  double relative_difference = std::numeric_limits<double>::quiet_NaN();
-  bool agree = false;
-};
-
 struct VerifyReport {
-  VerifyOutcome outcome;
+  VerifyResult outcome;
   nlohmann::json summary;  // the verify keys of DESIGN.md §5 with the campbell and runup parts
   int exit_code = kSuccess;  // 0 agree, 1 disagree, 3 numerical failure, 130 interrupted
 };
@@ -30,6 +24,6 @@ struct VerifyReport {
 VerifyReport verify_model(const CommandContext& context, const Model& model);
 
 // One line for the terminal: both onsets and frequencies, AGREE/DISAGREE and the difference.
-std::string describe_verify(const std::string& case_name, const VerifyOutcome& v, double tolerance);
+std::string describe_verify(const std::string& case_name, const VerifyResult& v, double tolerance);
 
 }  // namespace whirl::cli

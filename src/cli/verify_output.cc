@@ -1,5 +1,5 @@
-// Linear onset against run-up onset for one model: comparison, summary and figures.
-#include "verify_analysis.h"
+// Linear onset against run-up onset for one model: the analyses, summary and figures.
+#include "verify_output.h"
 
 #include <fmt/format.h>
 
@@ -12,26 +12,6 @@
 
 namespace whirl::cli {
 namespace {
-
-VerifyOutcome compare(const CampbellResult& campbell, const RunupAnalysis* analysis, double tolerance) {
-  VerifyOutcome v;
-  if (campbell.onset) {
-    v.linear_speed = campbell.onset->speed_hz;
-    v.linear_frequency = campbell.onset->frequency_hz;
-  }
-  if (analysis)
-    if (const WhirlEvent* e = first_onset(*analysis)) {
-      v.runup_speed = e->speed_hz;
-      v.runup_frequency = e->frequency_hz;
-    }
-  if (v.linear_speed && v.runup_speed) {
-    v.relative_difference = std::abs(*v.runup_speed - *v.linear_speed) / *v.linear_speed;
-    v.agree = v.relative_difference <= tolerance;
-  } else {
-    v.agree = !v.linear_speed && !v.runup_speed;  // both: no onset in the speed range
-  }
-  return v;
-}
 
 nlohmann::json optional_json(const std::optional<double>& x) {
   return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
@@ -54,14 +34,14 @@ int critical_mode(const CampbellResult& c) {
 // Paper Fig. 7 in one picture: spectrogram, eigenfrequencies and the damping of the
 // critical mode over one speed axis, both onsets marked.
 void write_summary_figure(const CommandContext& context, const CampbellResult& campbell,
-                          const VerifyOutcome& v, const std::string& title, bool have_spectrogram) {
+                          const VerifyResult& v, const std::string& title, bool have_spectrogram) {
   std::string lines;
-  if (v.linear_speed)
+  if (v.linear_speed_hz)
     lines += fmt::format("set arrow 1 from {0},graph 0 to {0},graph 1 nohead lw 2 dt 2 lc rgb 'red' front\n",
-                         *v.linear_speed);
-  if (v.runup_speed)
+                         *v.linear_speed_hz);
+  if (v.runup_speed_hz)
     lines += fmt::format("set arrow 2 from {0},graph 0 to {0},graph 1 nohead lw 2 dt 3 lc rgb 'cyan' front\n",
-                         *v.runup_speed);
+                         *v.runup_speed_hz);
   const int mode = critical_mode(campbell);
   int block = 0;
   for (size_t i = 0; i < campbell.modes.size(); ++i)
@@ -106,6 +86,17 @@ unset multiplot
   render_plot(context.out(), "verify", body, 1100, 1300);
 }
 
+int verify_exit_code(VerifyStatus status) {
+  switch (status) {
+    case VerifyStatus::kAgree: return kSuccess;
+    case VerifyStatus::kDisagree: return kVerifyFailed;
+    case VerifyStatus::kRunupInterrupted: return kInterrupted;
+    case VerifyStatus::kRunupFailed:
+    case VerifyStatus::kCampbellFailed: return kNumericalFailure;
+  }
+  return kNumericalFailure;
+}
+
 }  // namespace
 
 VerifyReport verify_model(const CommandContext& context, const Model& model) {
@@ -116,13 +107,15 @@ VerifyReport verify_model(const CommandContext& context, const Model& model) {
   const RunupExecution run = execute_runup(context, model);
   const RunupAnalysis* analysis = run.analysis ? &*run.analysis : nullptr;
   VerifyReport report;
-  const VerifyOutcome& v = report.outcome = compare(campbell, analysis, spec.verify.tolerance);
+  VerifyOptions options;
+  options.tolerance = spec.verify.tolerance;
+  const VerifyResult& v = report.outcome = compare_onsets(campbell, run.result, analysis, options);
 
   report.summary = {{"case", spec.name},
-                    {"linear_onset_speed_hz", optional_json(v.linear_speed)},
-                    {"runup_onset_speed_hz", optional_json(v.runup_speed)},
-                    {"linear_frequency_hz", optional_json(v.linear_frequency)},
-                    {"runup_frequency_hz", optional_json(v.runup_frequency)},
+                    {"linear_onset_speed_hz", optional_json(v.linear_speed_hz)},
+                    {"runup_onset_speed_hz", optional_json(v.runup_speed_hz)},
+                    {"linear_frequency_hz", optional_json(v.linear_frequency_hz)},
+                    {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
                     {"relative_difference", std::isnan(v.relative_difference)
                                                 ? nlohmann::json(nullptr)
                                                 : nlohmann::json(v.relative_difference)},
@@ -138,22 +131,17 @@ VerifyReport verify_model(const CommandContext& context, const Model& model) {
     write_summary_figure(context, campbell, v, spec.name + ": linear onset vs run-up onset",
                          analysis != nullptr);
   }
-  if (run.result.status != RunupStatus::kCompleted)
-    report.exit_code = runup_exit_code(run.result);
-  else if (!campbell.ok())
-    report.exit_code = kNumericalFailure;
-  else
-    report.exit_code = v.agree ? kSuccess : kVerifyFailed;
+  report.exit_code = verify_exit_code(v.status);
   return report;
 }
 
-std::string describe_verify(const std::string& case_name, const VerifyOutcome& v, double tolerance) {
+std::string describe_verify(const std::string& case_name, const VerifyResult& v, double tolerance) {
   const auto show = [](const std::optional<double>& x) {
     return x ? fmt::format("{:.5g} Hz", *x) : std::string("none in the speed range");
   };
   return fmt::format("{}: linear onset {} (whirl {}), run-up onset {} (whirl {}): {}{}", case_name,
-                     show(v.linear_speed), show(v.linear_frequency), show(v.runup_speed),
-                     show(v.runup_frequency), v.agree ? "AGREE" : "DISAGREE",
+                     show(v.linear_speed_hz), show(v.linear_frequency_hz), show(v.runup_speed_hz),
+                     show(v.runup_frequency_hz), v.agree ? "AGREE" : "DISAGREE",
                      std::isnan(v.relative_difference)
                          ? std::string()
                          : fmt::format(" (difference {:.1f} %, tolerance {:.1f} %)",

@@ -1,0 +1,24 @@
+// The JSON form of a screen's designs, written and read only at the edges: the lines of
+// screen_designs.jsonl (the journal a rerun resumes from), the MPI messages between ranks,
+// and the designs[] of the summary.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "screen_designs.h"
+#include "stability/screen_design.h"
+
+namespace whirl::cli {
+
+// The result's keys: status, message, stable, onset_speed_hz, min_damping_ratio,
+// min_damping_speed_hz, wall_time_s and, for a swept design, onset_frequency_hz,
+// onset_mode_id, onset_below_range, speeds_hz and min_damping_curve (null for none).
+nlohmann::json design_result_json(const ScreenDesignResult& result);
+
+// The inverse of design_result_json (keys it does not know are ignored).
+ScreenDesignResult design_result_from_json(const nlohmann::json& object);
+
+// One journal line: {"index", "values", "overrides", ...result}; values from the grid.
+nlohmann::json design_line(const ScreenGrid& grid, const ScreenDesign& design);
+
+}  // namespace whirl::cli
