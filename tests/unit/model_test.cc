@@ -2,6 +2,7 @@
 // and the check of a state's sizes.
 #include "model/model.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -60,8 +61,10 @@ TEST(Model, StateOfTheWrongSizeIsRejectedNamingTheCaller) {
     check_state_sizes(d.model, s, "linearize");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("linearize: state has q 12, v 1, ring_speed 0, ring_angle 0", 0), 0u)
-        << e.what();
+    const std::string expected = fmt::format(
+        "linearize: state has q {0}, v 1, ring_speed 0, ring_angle 0 entries; expected {0} positions and 0 rings",
+        d.model.num_positions);
+    EXPECT_EQ(e.what(), expected);
   }
 }
 
