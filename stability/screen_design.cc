@@ -40,12 +40,8 @@ double or_lowest(const std::optional<double>& x) {
 }  // namespace
 
 const char* to_string(DesignStatus status) {
-  switch (status) {
-    case DesignStatus::kOk: return "ok";
-    case DesignStatus::kFailed: return "failed";
-    case DesignStatus::kInvalid: return "invalid";
-  }
-  return "?";
+  static constexpr const char* kNames[] = {"ok", "failed", "invalid"};  // in the enum's order
+  return kNames[static_cast<int>(status)];
 }
 
 ScreenDesignResult design_margins(const CampbellResult& c) {
