@@ -7,4 +7,5 @@ foreach(src ${benches})
   target_link_libraries(${name} PRIVATE whirl::core whirl::stability whirl::transient
     benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "support/laval_case.h"
+#include "support/runup_options.h"
 #include "transient/runup.h"
 
 namespace whirl {
@@ -31,8 +32,7 @@ void run(benchmark::State& state, double duration, double massless_mass) {
   const Model model = build_model(laval_short());
   const auto dir = std::filesystem::temp_directory_path() / "whirl_runup_bench";
   std::filesystem::create_directories(dir);
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.output_dir = dir.string();
   o.massless_mass = massless_mass;
   RunupSpec spec = model.spec.runup;

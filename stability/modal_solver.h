@@ -43,9 +43,8 @@ const char* to_string(ModalStatus s);
 struct ModalOptions {
   int modes = 8;  // number of lowest modes returned (conjugate pairs count once)
   ModalMethod method = ModalMethod::kAuto;
-  // kAuto uses the dense path up to this many DOFs. bench/modal_bench.cc (Timoshenko
-  // rotors, 8 modes): dense and Spectra take the same time at 16 DOFs (0.2 ms), Spectra is
-  // 8x faster at 52 DOFs and 1000x at 400 DOFs (2.3 s dense vs 2.5 ms).
+  // kAuto uses the dense path up to this many DOFs, where dense and Spectra take about the
+  // same time (docs/numerics.md, "Modal solver: dense up to 20 DOFs").
   int dense_max_dofs = 20;
   // sigma = -shift, rad/s: below the frequencies of rotors of interest, and not 0 so that
   // rigid ring angles (zero eigenvalues) do not make the shifted matrix singular.

@@ -7,8 +7,8 @@
 // field is a smooth function of the state, so the affine fit through the last kFields
 // (state, field) pairs, evaluated at the new state, starts the projected SOR O(|du|^2)
 // from its solution where the last field alone is O(|du|) away: the second point of a
-// central difference starts at 2 p(u) - p(u + h e). In the 12 s Laval run-up with
-// Reynolds films (9.2 M solves) the sweeps fell from 301 M to 241 M.
+// central difference starts at 2 p(u) - p(u + h e) (docs/numerics.md, "Start fields of
+// warm Reynolds solves").
 //
 // The state is a point of a dimensionless space in which a unit step changes the field by
 // about its own scale (ReynoldsFilm::history_state: eccentricity / c; the squeeze rates,
@@ -30,7 +30,7 @@ namespace whirl {
 
 class FieldHistory {
  public:
-  static constexpr int kFields = 3;
+  static constexpr int kFields = 3;  // more fields fit no faster (docs/numerics.md)
   using State = Eigen::Matrix<double, 8, 1>;
 
   void clear() { count_ = 0; }

@@ -199,8 +199,8 @@ class ReynoldsFilm final : public FilmModel {
     ws.history.add(u, ws.p);
   }
 
-  // Measured in bench/reynolds_bench.cc: warm projected SOR beats KLU on every grid
-  // benchmarked (36x8 .. 128x32), so KLU is the fallback only.
+  // Warm projected SOR is faster than KLU on every grid benchmarked, so KLU is the fallback
+  // only (docs/numerics.md, "Reynolds solver: projected SOR, KLU as fallback").
   ReynoldsSolverKind auto_solver() const { return ReynoldsSolverKind::kPsor; }
 
   // Eq. (10) for the force and eq. (9) for the torques, with

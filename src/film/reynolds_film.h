@@ -17,7 +17,7 @@
 namespace whirl {
 
 enum class ReynoldsSolverKind {
-  kAuto,  // by grid size (bench/reynolds_bench.cc): projected SOR, KLU as fallback
+  kAuto,  // projected SOR, KLU as fallback (docs/numerics.md, "Reynolds solver")
   kPsor,  // red-black projected SOR, warm-started (KLU only when SOR does not converge)
   kKlu,   // sparse LU (KLU), symbolic analysis once per workspace
 };

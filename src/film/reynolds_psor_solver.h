@@ -59,9 +59,9 @@ class ReynoldsPsorSolver {
   // sweeps also compute the ghosts, which the change must skip). In each, zeros up to
   // even0_, the even rows k = 0, 2, ... (width_ entries each: packed node m in column
   // m + 1, the outer columns its periodic ghosts), zeros up to odd0_, the odd rows, zeros.
-  // Every array and both blocks start on a 64-byte boundary (the sweep's aligned loads; the
-  // timing otherwise depends on where the allocator put each array, up to 25 % at 64x16),
-  // and stride_ keeps the arrays off one 4 KiB offset.
+  // Every array and both blocks start on a 64-byte boundary (the sweep's aligned loads, and
+  // a solve time independent of the allocator: docs/numerics.md, "Reynolds SOR memory
+  // layout"), and stride_ keeps the arrays off one 4 KiB offset.
   std::vector<double> storage_;
   std::size_t origin_ = 0, stride_ = 0;  // storage_[origin_] is 64-byte aligned
   std::vector<double> inv_;              // pack(): 1 / a_p of one row, natural order

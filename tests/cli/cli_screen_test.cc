@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "cli/cli_test_support.h"
+#include "support/cli_run.h"
 
 namespace whirl::test {
 namespace {
@@ -47,19 +47,6 @@ std::filesystem::path fresh_dir(const std::string& name) {
                    ("whirl_screen_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   return dir;
-}
-
-// Runs a shell command line, for mpirun; stdout and stderr captured as run_whirl does.
-CliRun run_command(const std::string& command) {
-  const auto dir = fresh_dir("command");
-  std::filesystem::create_directories(dir);
-  const int status = std::system(("cd " + dir.string() + " && " + command + " >stdout.txt 2>stderr.txt").c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = read_file(dir / "stdout.txt");
-  run.err = read_file(dir / "stderr.txt");
-  std::filesystem::remove_all(dir);
-  return run;
 }
 
 TEST(CliScreen, JeffcottDampingSweepReproducesClosedFormOnset) {

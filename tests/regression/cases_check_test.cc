@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "cli/cli_test_support.h"
+#include "support/cli_run.h"
 
 namespace whirl::test {
 namespace {

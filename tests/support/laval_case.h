@@ -1,13 +1,16 @@
-// The Laval/Jeffcott rotor of paper App. A.1 as a case for tests and benchmarks: disk 2.5 kg
-// between two half-shaft springs of 3e6 N/m (6e6 N/m at the disk with both journals held),
-// massless journals 1.3819 m apart, gravity, unbalance 10e-6 kg m at the disk; in the
-// paper's short-bearing films (R = 9 mm, L = 10 mm, c = 3.58e-3 R, eta = 6.4 mPa s) or in
+// The Laval/Jeffcott rotor of paper App. A.1 as a case for tests and benchmarks: the rotor of
+// the shipped cases/laval_circular.toml (disk 2.5 kg between two half-shaft springs of
+// 3e6 N/m, massless journals 1.3819 m apart, gravity, unbalance 10e-6 kg m at the disk), in
+// the paper's short-bearing films (R = 9 mm, L = 10 mm, c = 3.58e-3 R, eta = 6.4 mPa s) or in
 // linear bearings. Read through the case reader, so --set style overrides apply.
 #pragma once
 
 #include <fmt/format.h>
 
 #include <Eigen/Core>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,42 +53,32 @@ struct LavalCase {
   std::string runup;      // keys of the [runup] table; empty: no [runup] table
 };
 
+// The part of `text` from `from` (inclusive) to `to` (exclusive); a missing marker means the
+// shipped case changed shape, which must fail the tests, not silently change the rotor.
+inline std::string laval_section(const std::string& text, const std::string& from,
+                                 const std::string& to) {
+  const auto begin = text.find(from), end = text.find(to);
+  if (begin == std::string::npos || end == std::string::npos || end < begin)
+    throw std::logic_error("cases/laval_circular.toml: expected '" + from + "' before '" + to + "'");
+  return text.substr(begin, end - begin);
+}
+
 // Nodes: 0 journal_left, 1 disk, 2 journal_right. overrides as for read_case_string().
+// The rotor ([rotor], its nodes, springs and unbalance) is read from the shipped case; the
+// bearings, the [runup] table and the name are the LavalCase's.
 inline CaseSpec laval_case(const LavalCase& c, const std::vector<std::string>& overrides = {}) {
-  constexpr const char* kUnbalance =
-      "[[rotor.unbalance]]\nat = \"disk\"\nmass = 10e-6\nradius = 1.0\n";
-  const std::string text = fmt::format(R"([case]
-name = "{}"
-[rotor]
-gravity = [0.0, -9.81]
-[[rotor.nodes]]
-name = "journal_left"
-x = 0.0
-mass = 0.0
-[[rotor.nodes]]
-name = "disk"
-x = 0.69095
-mass = 2.5
-[[rotor.nodes]]
-name = "journal_right"
-x = 1.3819
-mass = 0.0
-[[rotor.springs]]
-between = ["journal_left", "disk"]
-stiffness = 3e6
-[[rotor.springs]]
-between = ["disk", "journal_right"]
-stiffness = 3e6
-{}[[bearings]]
-name = "left"
-at = "journal_left"
-{}[[bearings]]
-name = "right"
-at = "journal_right"
-{}{})",
-                                       c.name, c.unbalance ? kUnbalance : "", c.left_bearing,
-                                       c.right_bearing, c.runup.empty() ? "" : "[runup]\n" + c.runup);
-  return read_case_string(text, c.name + ".toml", overrides);
+  std::ifstream in(std::string(WHIRL_SOURCE_DIR) + "/cases/laval_circular.toml");
+  std::stringstream shipped;
+  shipped << in.rdbuf();
+  const std::string text = shipped.str();
+  const std::string rotor = laval_section(text, "[rotor]", "[[rotor.unbalance]]");
+  const std::string unbalance = laval_section(text, "[[rotor.unbalance]]", "[[bearings]]");
+  const std::string case_text = fmt::format(
+      "[case]\nname = \"{}\"\n{}{}[[bearings]]\nname = \"left\"\nat = \"journal_left\"\n{}"
+      "[[bearings]]\nname = \"right\"\nat = \"journal_right\"\n{}{}",
+      c.name, rotor, c.unbalance ? unbalance : "", c.left_bearing, c.right_bearing,
+      c.runup.empty() ? "" : "[runup]\n" + c.runup);
+  return read_case_string(case_text, c.name + ".toml", overrides);
 }
 
 }  // namespace whirl::test

@@ -7,18 +7,13 @@
 #include <cmath>
 
 #include "film/short_film.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
 
-FilmSpec spec() {
-  FilmSpec s;
-  s.radius = 9e-3;  // the paper's Laval rotor bearing (Sec. 3.1): r_S, l_B, Psi, eta
-  s.length = 10e-3;
-  s.clearance = 9e-3 * 3.58e-3;
-  s.viscosity = 6.4e-3;
-  return s;
-}
+// The paper's Laval rotor bearing (Sec. 3.1): r_S, l_B, Psi, eta.
+FilmSpec spec() { return test::laval_film(); }
 
 BearingAnalysisOptions options() {
   BearingAnalysisOptions o;

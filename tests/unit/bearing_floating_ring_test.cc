@@ -10,6 +10,7 @@
 
 #include "bearing/bearing.h"
 #include "bearing/floating_ring_bearing.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
@@ -47,22 +48,8 @@ class RecordingFilm final : public FilmModel {
 
 // Paper App. A.2 turbocharger ring: shaft radius 3.75 mm, inner clearance 12.5 um, ring
 // outer radius 6.5 mm, outer clearance 35 um, film lengths 5 and 8 mm.
-FilmSpec inner_film() {
-  FilmSpec f;
-  f.radius = 3.75e-3;
-  f.length = 5e-3;
-  f.clearance = 12.5e-6;
-  f.viscosity = 6.4e-3;
-  return f;
-}
-
-FilmSpec outer_film() {
-  FilmSpec f = inner_film();
-  f.radius = 6.5e-3;
-  f.length = 8e-3;
-  f.clearance = 35e-6;
-  return f;
-}
+FilmSpec inner_film() { return test::plain_film(3.75e-3, 5e-3, 12.5e-6, 6.4e-3); }
+FilmSpec outer_film() { return test::plain_film(6.5e-3, 8e-3, 35e-6, 6.4e-3); }
 
 struct Recorded {
   std::shared_ptr<FilmKinematics> inner = std::make_shared<FilmKinematics>();

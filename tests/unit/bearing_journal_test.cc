@@ -7,19 +7,12 @@
 
 #include "bearing/bearing.h"
 #include "bearing/journal_bearing.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
 
-FilmSpec short_film() {
-  FilmSpec f;
-  f.radius = 9e-3;  // paper App. A.1 Laval rotor bearing
-  f.length = 10e-3;
-  f.clearance = 9e-3 * 3.58e-3;
-  f.viscosity = 6.4e-3;
-  f.model = FilmModelKind::kShort;
-  return f;
-}
+FilmSpec short_film() { return test::laval_film(); }  // paper App. A.1 Laval rotor bearing
 
 TEST(JournalBearing, ReturnsTheFilmLoadsOfTheJournalState) {
   BearingSpec spec;

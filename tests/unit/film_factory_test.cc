@@ -4,19 +4,12 @@
 #include "film/film_model.h"
 #include "film/long_film.h"
 #include "film/short_film.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
 
-FilmSpec spec(FilmModelKind kind) {
-  FilmSpec s;
-  s.radius = 0.01;
-  s.length = 0.01;
-  s.clearance = 30e-6;
-  s.viscosity = 5e-3;
-  s.model = kind;
-  return s;
-}
+FilmSpec spec(FilmModelKind kind) { return test::plain_film(0.01, 0.01, 30e-6, 5e-3, kind); }
 
 TEST(FilmFactory, DispatchesOnTheModelKind) {
   const auto short_film = make_film_model(spec(FilmModelKind::kShort));

@@ -8,20 +8,15 @@
 #include <numbers>
 #include <string>
 
+#include "support/film_spec.h"
+
 namespace whirl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kC = 50e-6;
 
-FilmSpec circular_spec() {
-  FilmSpec s;
-  s.radius = 0.02;
-  s.length = 0.01;
-  s.clearance = kC;
-  s.viscosity = 0.01;
-  return s;
-}
+FilmSpec circular_spec() { return test::plain_film(0.02, 0.01, kC, 0.01); }
 
 FilmSpec lobed_spec(ProfileSurface surface) {
   FilmSpec s = circular_spec();

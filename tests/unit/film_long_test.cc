@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "film/film_geometry.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
@@ -16,15 +17,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kR = 0.02, kL = 0.05, kC = 50e-6, kEta = 0.01;
 
-FilmSpec spec() {
-  FilmSpec s;
-  s.radius = kR;
-  s.length = kL;
-  s.clearance = kC;
-  s.viscosity = kEta;
-  s.model = FilmModelKind::kLong;
-  return s;
-}
+FilmSpec spec() { return test::plain_film(kR, kL, kC, kEta, FilmModelKind::kLong); }
 
 FilmKinematics moving_state() {
   FilmKinematics k;

@@ -14,6 +14,7 @@
 #include "film/film_geometry.h"
 #include "film/reynolds_film.h"
 #include "film/reynolds_grid.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
@@ -21,15 +22,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 FilmSpec gap_film() {
-  FilmSpec s;
-  s.radius = 0.01;
-  s.length = 0.01;
-  s.clearance = 10e-6;
-  s.viscosity = 0.01;
-  s.model = FilmModelKind::kReynolds;
+  FilmSpec s = test::plain_film(0.01, 0.01, 10e-6, 0.01, FilmModelKind::kReynolds);
   s.cavitation = CavitationKind::kReynolds;
-  s.n_phi = 48;
-  s.n_x = 12;
   s.phi_grid = PhiGridKind::kGap;
   return s;
 }

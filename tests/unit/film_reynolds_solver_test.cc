@@ -17,6 +17,7 @@
 #include "film/reynolds_film.h"
 #include "film/reynolds_grid.h"
 #include "film/reynolds_psor_solver.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
@@ -24,15 +25,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 FilmSpec film(CavitationKind cav = CavitationKind::kReynolds) {
-  FilmSpec s;
-  s.radius = 0.01;
-  s.length = 0.01;
-  s.clearance = 10e-6;
-  s.viscosity = 0.01;
-  s.model = FilmModelKind::kReynolds;
+  FilmSpec s = test::plain_film(0.01, 0.01, 10e-6, 0.01, FilmModelKind::kReynolds);
   s.cavitation = cav;
-  s.n_phi = 48;
-  s.n_x = 12;
   return s;
 }
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "support/film_spec.h"
+
 namespace whirl {
 namespace {
 
@@ -20,11 +22,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kR = 0.02, kL = 0.01, kC = 50e-6, kEta = 0.01;
 
 FilmSpec spec(std::optional<ProfileSpec> profile = std::nullopt) {
-  FilmSpec s;
-  s.radius = kR;
-  s.length = kL;
-  s.clearance = kC;
-  s.viscosity = kEta;
+  FilmSpec s = test::plain_film(kR, kL, kC, kEta);
   s.profile = profile;
   return s;
 }

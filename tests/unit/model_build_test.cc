@@ -9,18 +9,12 @@
 
 #include "model/model.h"
 #include "rotor/shaft_run.h"
+#include "support/film_spec.h"
 
 namespace whirl {
 namespace {
 
-FilmSpec film(double radius, double clearance) {
-  FilmSpec f;
-  f.radius = radius;
-  f.length = 5e-3;
-  f.clearance = clearance;
-  f.viscosity = 6.4e-3;
-  return f;
-}
+FilmSpec film(double radius, double clearance) { return test::plain_film(radius, 5e-3, clearance, 6.4e-3); }
 
 // A 3-element shaft (nodes 0..3), a lumped node, a linear bearing at node 1 and floating
 // ring bearings at nodes 2 and 3.

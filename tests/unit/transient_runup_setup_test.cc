@@ -16,18 +16,14 @@
 #include "bearing/bearing.h"
 #include "io/case_reader.h"
 #include "support/floating_ring_case.h"
+#include "support/laval_case.h"
+#include "support/runup_options.h"
 #include "transient/runup.h"
 
 namespace whirl {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-RunupOptions quiet() {
-  RunupOptions o;
-  o.quiet = true;
-  return o;
-}
 
 // A ring bearing whose ring is held at an angle by a stiff torsional spring kappa (N m/rad)
 // and dragged towards half the shaft speed by a viscous torque beta (N m s):
@@ -84,13 +80,13 @@ Model ring_model() {
 // kappa / (beta cj) = lambda h / alpha: it diverges for h > alpha / lambda, which holds IDA
 // to steps of ~1 / lambda. lambda = 1e6 1/s here; with the column the angle's transient
 // (1 us) is over in a few steps and the rest runs at the sample spacing 5e-4 s
-// (IDASetMaxStep). Measured: 107 steps for 0.01 s with the column; without it 3218 for the
-// contrast run's 0.001 s, which drops the column to show that the observable is sensitive.
+// (IDASetMaxStep). The contrast run drops the column to show that the step count sees it
+// (docs/numerics.md, "Ring-angle column of the run-up Newton matrix").
 TEST(RunupSetup, RingAngleColumnEntersTheNewtonMatrix) {
   Model model = ring_model();
   const double kappa = 1.0, beta = 1e-6, lambda = kappa / beta;
   model.bearings[0].bearing = std::make_unique<AngleSpringRing>(kappa, beta, false);
-  RunupOptions o = quiet();
+  RunupOptions o = test::quiet();
   o.settle_time = 0.0;
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
@@ -118,15 +114,7 @@ TEST(RunupSetup, RingAngleColumnEntersTheNewtonMatrix) {
 // i.e. omega = sqrt(k_g / m) = 3162.3 rad/s (a single-DOF oscillator), above the top shaft
 // speed 2 pi 100 Hz = 628 rad/s; without the condensation it would be sqrt((k + k_g) / m).
 std::string chain_case(bool free_journal) {
-  constexpr const char* kFilm = R"(type = "journal"
-[bearings.film]
-radius = "9 mm"
-length = "10 mm"
-relative_clearance = 3.58e-3
-viscosity = "6.4 mPa s"
-model = "short"
-cavitation = "gumbel"
-)";
+  const std::string film = test::laval_film_bearing();
   return fmt::format(R"(
 [case]
 name = "massless-chain"
@@ -154,8 +142,8 @@ profile = "constant"
 speed_start = 100
 duration = 0.02
 sample_rate = 5000
-)", free_journal ? "[[rotor.nodes]]\nname = \"free\"\nx = 0.1\nmass = 0.0\n" : "", kFilm,
-                     free_journal ? std::string("[[bearings]]\nname = \"right\"\nat = \"free\"\n") + kFilm : "");
+)", free_journal ? "[[rotor.nodes]]\nname = \"free\"\nx = 0.1\nmass = 0.0\n" : "", film,
+                     free_journal ? std::string("[[bearings]]\nname = \"right\"\nat = \"free\"\n") + film : "");
 }
 
 Model chain_model(bool free_journal) {
@@ -164,7 +152,7 @@ Model chain_model(bool free_journal) {
 
 TEST(RunupSetup, JournalHeldByItsFilmOnlyRunsWithTheCondensedFrequency) {
   const Model model = chain_model(true);
-  const RunupResult r = run_runup(model, quiet());
+  const RunupResult r = run_runup(model, test::quiet());
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   // The condensation is exact (a 1-DOF eigenproblem): 1e-12 relative is rounding.
   EXPECT_NEAR(r.statistics.velocity_tolerance_frequency, std::sqrt(1e6 / 0.1), 1e-12 * std::sqrt(1e7));
@@ -187,7 +175,7 @@ TEST(RunupSetup, MasslessMassLeavesTheTolerancesAlone) {
   for (const bool free_journal : {false, true}) {
     SCOPED_TRACE(free_journal ? "with the free journal" : "without the free journal");
     const Model model = chain_model(free_journal);
-    RunupOptions o = quiet();
+    RunupOptions o = test::quiet();
     o.runup = model.spec.runup;
     o.runup->duration = 0.002;
     const RunupResult dae = run_runup(model, o);
@@ -210,7 +198,7 @@ TEST(RunupSetup, SingularMasslessBlockCoupledToTheMassesIsAnError) {
   model.stiffness.coeffRef(disk_y, free_y) += 1e5;
   model.stiffness.coeffRef(free_y, disk_y) += 1e5;
   try {
-    run_runup(model, quiet());
+    run_runup(model, test::quiet());
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();

@@ -18,6 +18,7 @@
 
 #include "film/film_model.h"
 #include "support/laval_case.h"
+#include "support/runup_options.h"
 
 namespace whirl {
 namespace {
@@ -68,12 +69,6 @@ class ClosingBearing final : public Bearing {
   double closing_speed_;
 };
 
-RunupOptions quiet() {
-  RunupOptions o;
-  o.quiet = true;
-  return o;
-}
-
 // The same rotor in the paper's short films (support/laval_case.h), run up along the
 // paper's cosine ramp (eq. A1) from Hz to Hz, holding until hold and ramping until ramp_end
 // (s); extra: more [runup] keys.
@@ -97,7 +92,7 @@ struct MasslessLimit {
   double extrapolated = 0.0, effect = 0.0;
 };
 MasslessLimit massless_limit(const Model& model, double mass, const std::string& channel = "journal_left.y") {
-  RunupOptions o = quiet();
+  RunupOptions o = test::quiet();
   const auto recorded = [&](double m) {
     o.massless_mass = m;
     const RunupResult r = run_runup(model, o);
@@ -124,8 +119,7 @@ std::vector<std::string> lines_of(const std::string& path) {
 
 TEST(Runup, CompletesWithStatisticsAndRecordsEveryChannel) {
   const Model model = laval();
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   EXPECT_NEAR(r.end_time, 0.3, 1e-12);
@@ -160,7 +154,7 @@ TEST(Runup, CompletesWithStatisticsAndRecordsEveryChannel) {
 // 0.3 s at 5 kHz take at least 1500 (the last segment alone: about 250).
 TEST(Runup, StatisticsAddUpTheSegmentsBetweenRestarts) {
   const Model model = laval({"runup.profile=\"linear\""});
-  const RunupResult r = run_runup(model, quiet());
+  const RunupResult r = run_runup(model, test::quiet());
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   EXPECT_GE(r.statistics.steps, 1500);
   EXPECT_GE(r.statistics.residual_evaluations, r.statistics.steps);
@@ -170,8 +164,7 @@ TEST(Runup, StaticSagMatchesTheSpringsInSeriesWithTheBearings) {
   // At rest (speed ~ 0, no unbalance force) the disk sags by m g (1/k_shaft + 1/(2 k_b)):
   // 2.5 x 9.81 x (1/6e6 + 1/4e6) = 1.0219e-5 m, the journals by m g / (2 k_b).
   const Model model = laval({"runup.speed_start=0.001", "runup.speed_end=0.001"});
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.settle_time = 1.0;  // the slowest mode decays within ~0.05 s
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
@@ -210,8 +203,7 @@ TEST(Runup, InterruptedRunKeepsAValidCsvAndItsStatus) {
 
 TEST(Runup, DenseAndKluSolversAgree) {
   const Model model = laval({"runup.rtol=1e-9", "runup.atol=1e-13"});
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.linear_solver = LinearSolverKind::kDense;
   const RunupResult dense = run_runup(model, o);
   o.linear_solver = LinearSolverKind::kKlu;
@@ -235,8 +227,7 @@ TEST(Runup, MasslessMassGivesAnOdeWithTheSameSolution) {
   const MasslessLimit limit = massless_limit(model, 1e-5);
   EXPECT_LT(limit.extrapolated, 1e-11);
   EXPECT_GT(limit.effect, 5e-11);  // the mass is felt: the test above is not vacuous
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.massless_mass = -1.0;
   EXPECT_THROW(run_runup(model, o), std::invalid_argument);
 }
@@ -246,13 +237,12 @@ TEST(Runup, MasslessMassGivesAnOdeWithTheSameSolution) {
 // iterations per solve (a step and its acceptance). A damper between the two journals
 // couples all four massless velocities (each bearing couples y and z of its journal), so the
 // difference columns need four colours; perturbing coupled columns together gives a wrong
-// dg/dv_Z (measured: 1.4 iterations per solve; 12 with the damper left out of the pattern).
+// dg/dv_Z and many more iterations (docs/numerics.md, "Massless force balance in the oil whip").
 TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
   const Model model = laval({R"(rotor.springs=[{between = ["journal_left", "disk"], stiffness = 3e6},
                                 {between = ["disk", "journal_right"], stiffness = 3e6},
                                 {between = ["journal_left", "journal_right"], stiffness = 0.0, damping = 600.0}])"});
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   const RunupStatistics& st = r.statistics;
@@ -265,15 +255,12 @@ TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
 // cosine run-up of cases/laval_circular.toml to 6 s): the journals whirl at eps up to
 // 0.99, where the film's damping is strongly anisotropic and turns with the eccentricity.
 // The force balance's carried slope, turned with each journal, and its start, extrapolated
-// in the journals' frames, keep it to about 1.5 film evaluations per residual (runup.cc,
-// massless_start(); the balance solved to 0.1 of IDA's tolerance). Measured: 0.0083
-// difference Jacobians per balance and 1.47 balances per residual or Jacobian evaluation
-// of IDA; with the slope left unturned 0.088 and 2.62; started from IDA's predicted
-// velocities the run fails; with the last solution turned but not extrapolated 0.0070 and
-// 1.77. Without the rate test of the acceptance 0.0074 and 1.52 (not separated here).
+// in the journals' frames, keep it to about 1.5 film evaluations per residual; an unturned
+// slope or an unextrapolated start fails the bounds (docs/numerics.md, "Massless force
+// balance in the oil whip").
 TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
   const Model model = laval_in_films({100.0, 2100.0, 2.0, 12.0, 6.0, 10000.0, ""});
-  RunupOptions o = quiet();
+  RunupOptions o = test::quiet();
   o.record = false;
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
@@ -306,7 +293,7 @@ TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
 // meet the balance's (1.3e-6 N of the mass's 4.2e-4 N).
 TEST(Runup, RecordedFilmForceOfMasslessJournalsIsTheirForceBalance) {
   const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, ""});
-  const RunupResult r = run_runup(model, quiet());
+  const RunupResult r = run_runup(model, test::quiet());
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   const Recording& rec = r.recording;
   struct Pull {
@@ -331,8 +318,7 @@ TEST(Runup, RecordedFilmForceOfMasslessJournalsIsTheLimitOfLightJournals) {
 
 TEST(Runup, SupportedNodeStaysFixed) {
   const Model model = laval({"rotor.supports=[{at = \"journal_left\"}]"});
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   EXPECT_EQ(r.statistics.unknowns, 8);
@@ -342,8 +328,7 @@ TEST(Runup, SupportedNodeStaysFixed) {
 
 TEST(Runup, SettleAtSpeedReturnsTheFinalState) {
   const Model model = laval();
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   const RunupResult r = settle_at_speed(model, 80.0, 0.2, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   EXPECT_EQ(r.recording.num_rows(), 0u);
@@ -360,8 +345,7 @@ TEST(Runup, FilmThatClosesEndsTheRunNamingWhereAfterRecordingWhatWasReached) {
   const double t_close = 0.05 + 0.2 * std::acos(-0.4) / std::numbers::pi;  // 0.176198 s
   const auto dir = std::filesystem::temp_directory_path() / "whirl_transient_runup_closing";
   std::filesystem::create_directories(dir);
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.output_dir = dir.string();
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kFilmClosed) << r.message;
@@ -393,8 +377,7 @@ TEST(Runup, FilmThatClosesEndsTheRunNamingWhereAfterRecordingWhatWasReached) {
 
 TEST(Runup, RejectsBadInput) {
   const Model model = laval();
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   RunupSpec bad = model.spec.runup;
   bad.duration = 0.0;
   o.runup = bad;

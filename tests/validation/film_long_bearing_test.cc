@@ -13,8 +13,9 @@
 #include <numbers>
 
 #include "film/long_film.h"
-#include "film_reynolds_support.h"
 #include "stability/bearing_analysis.h"
+#include "support/film_spec.h"
+#include "support/reynolds_film_case.h"
 
 namespace whirl {
 namespace {
@@ -24,15 +25,7 @@ constexpr double kR = 0.02, kL = 0.08, kC = 50e-6, kEta = 0.01;
 constexpr double kSpeedHz = 100.0;
 constexpr double kOmega = 2.0 * kPi * kSpeedHz;
 
-FilmSpec spec() {
-  FilmSpec s;
-  s.radius = kR;
-  s.length = kL;
-  s.clearance = kC;
-  s.viscosity = kEta;
-  s.model = FilmModelKind::kLong;
-  return s;
-}
+FilmSpec spec() { return test::plain_film(kR, kL, kC, kEta, FilmModelKind::kLong); }
 
 double radial_force(double eps) {
   return 12 * kEta * kOmega * std::pow(kR, 3) * kL * eps * eps /
@@ -51,8 +44,8 @@ TEST(LongBearingValidation, HalfSommerfeldForces) {
   const LongFilm film(spec());
   auto ws = film.make_workspace();
   for (double eps : {0.05, 0.3, 0.6, 0.8, 0.95}) {
-    const FilmKinematics k = testing::displaced(spec(), eps, 0.4, kOmega);
-    const Eigen::Vector2d f = testing::radial_tangential(k, film.compute(k, *ws).force_on_inner);
+    const FilmKinematics k = test::displaced(spec(), eps, 0.4, kOmega);
+    const Eigen::Vector2d f = test::radial_tangential(k, film.compute(k, *ws).force_on_inner);
     EXPECT_NEAR(f(0), -radial_force(eps), kForceTolerance * load_capacity(eps)) << eps;
     EXPECT_NEAR(f(1), tangential_force(eps), kForceTolerance * load_capacity(eps)) << eps;
   }

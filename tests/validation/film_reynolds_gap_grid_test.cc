@@ -17,22 +17,15 @@
 #include <numbers>
 
 #include "film/reynolds_film.h"
-#include "validation/film_reynolds_support.h"
+#include "support/reynolds_film_case.h"
 
 namespace whirl {
 namespace {
 
-using testing::displaced;
-using testing::plain_film;
-using testing::radial_tangential;
+using test::displaced;
+using test::reynolds_film;
+using test::radial_tangential;
 constexpr double kPi = std::numbers::pi;
-
-Eigen::Vector2d ocvirk_rt(const FilmSpec& s, double eps, double omega) {
-  const double f = s.viscosity * omega * s.radius * std::pow(s.length, 3) /
-                   (s.clearance * s.clearance);
-  return {-f * eps * eps / std::pow(1 - eps * eps, 2),
-          f * kPi * eps / (4 * std::pow(1 - eps * eps, 1.5))};
-}
 
 FilmSpec on_grid(FilmSpec s, PhiGridKind grid) {
   s.phi_grid = grid;
@@ -55,11 +48,11 @@ Eigen::Vector2d force(const FilmSpec& s, const FilmKinematics& k) {
 // uniform 48 x 12 grid is off by 17 % at eps = 0.99 and by 93 % at 0.999.
 TEST(FilmReynoldsGapGrid, MatchesTheShortBearingNearlyClosed) {
   const double omega = 1000.0;
-  const FilmSpec s = plain_film(0.001, 48, 12, CavitationKind::kGumbel);
+  const FilmSpec s = reynolds_film(0.001, 48, 12, CavitationKind::kGumbel);
   const double axial = 1.0 - 1.0 / ((s.n_x + 1.0) * (s.n_x + 1.0));
   for (double eps : {0.9, 0.99, 0.999}) {
     const FilmKinematics k = displaced(s, eps, 0.3, omega);
-    const Eigen::Vector2d cf = axial * ocvirk_rt(s, eps, omega);
+    const Eigen::Vector2d cf = axial * test::ocvirk_rt(s, eps, omega);
     const Eigen::Vector2d gap = radial_tangential(k, force(on_grid(s, PhiGridKind::kGap), k));
     const Eigen::Vector2d uni = radial_tangential(k, force(s, k));
     const double e_gap = (gap - cf).norm() / cf.norm(), e_uni = (uni - cf).norm() / cf.norm();
@@ -83,7 +76,7 @@ TEST(FilmReynoldsGapGrid, ConvergesAtSecondOrderInXi) {
   const double omega = 1000.0, eps = 0.99;
   std::vector<Eigen::Vector2d> f;
   for (int n_phi : {24, 48, 96, 192}) {
-    const FilmSpec s = on_grid(plain_film(0.5, n_phi, 12, CavitationKind::kGumbel),
+    const FilmSpec s = on_grid(reynolds_film(0.5, n_phi, 12, CavitationKind::kGumbel),
                                PhiGridKind::kGap);
     f.push_back(force(s, displaced(s, eps, 0.0, omega)));
   }
@@ -103,7 +96,7 @@ TEST(FilmReynoldsGapGrid, ConvergesAtSecondOrderInXi) {
 // evaluations move by 5e-4 of the spacing, changing the ~1 % discretization error by
 // ~1e-5, below the tolerance 1e-4 (measured 1.7e-5).
 TEST(FilmReynoldsGapGrid, IsTheUniformGridAtTheCentre) {
-  const FilmSpec uni = plain_film(0.5, 48, 12, CavitationKind::kGumbel);
+  const FilmSpec uni = reynolds_film(0.5, 48, 12, CavitationKind::kGumbel);
   const FilmSpec gap = on_grid(uni, PhiGridKind::kGap);
   FilmKinematics k0 = displaced(uni, 0.0, 0.0, 1000.0);
   k0.eccentricity_rate = Eigen::Vector2d(1e-3, 0.0);
@@ -128,7 +121,7 @@ TEST(FilmReynoldsGapGrid, IsTheUniformGridAtTheCentre) {
     }
     return kc;
   };
-  const FilmSpec su = plain_film(0.5, 48, 12, CavitationKind::kSmooth);
+  const FilmSpec su = reynolds_film(0.5, 48, 12, CavitationKind::kSmooth);
   const Eigen::Matrix<double, 2, 4> cu = coefficients(su, 1e-3),
                                     cg = coefficients(on_grid(su, PhiGridKind::kGap), 1e-3);
   std::cout << "coefficients at the centre differ by " << (cg - cu).norm() / cu.norm() << "\n";
@@ -140,7 +133,7 @@ TEST(FilmReynoldsGapGrid, IsTheUniformGridAtTheCentre) {
 // the grid's error otherwise, where the uniform grid's force depends on where the thin
 // film falls between its nodes.
 TEST(FilmReynoldsGapGrid, RotatingTheEccentricityRotatesTheForce) {
-  const FilmSpec uni = plain_film(0.5, 48, 12, CavitationKind::kReynolds);
+  const FilmSpec uni = reynolds_film(0.5, 48, 12, CavitationKind::kReynolds);
   const FilmSpec gap = on_grid(uni, PhiGridKind::kGap);
   const double eps = 0.99, dxi = 2 * kPi / uni.n_phi;
   auto rotated_back = [&](const FilmSpec& s, double angle) {
@@ -170,7 +163,7 @@ TEST(FilmReynoldsGapGrid, RotatingTheEccentricityRotatesTheForce) {
 // grid does (measured: gap 0.07 % / 0.46 %, uniform 0.62 % / 1.5 % at eps 0.5 / 0.7).
 TEST(FilmReynoldsGapGrid, LobedBoreReachesTheFineGridLimit) {
   for (double eps : {0.5, 0.7}) {
-    FilmSpec s = plain_film(0.5, 768, 12, CavitationKind::kReynolds);
+    FilmSpec s = reynolds_film(0.5, 768, 12, CavitationKind::kReynolds);
     s.profile = ProfileSpec{3, 0.25, 0.1, ProfileSurface::kBore};
     FilmKinematics k = displaced(s, eps, 1.9, 1000.0);
     k.omega_outer = 100.0;

@@ -11,13 +11,13 @@
 #include <numbers>
 
 #include "film/reynolds_film.h"
-#include "validation/film_reynolds_support.h"
+#include "support/reynolds_film_case.h"
 
 namespace whirl {
 namespace {
 
-using testing::displaced;
-using testing::plain_film;
+using test::displaced;
+using test::reynolds_film;
 constexpr double kPi = std::numbers::pi;
 
 Eigen::Matrix2d rotation(double a) {
@@ -36,7 +36,7 @@ FilmLoads loads(const FilmSpec& s, const FilmKinematics& k) {
 // rotate exactly, up to the solver's error (default tolerance 1e-8 of the pressure scale,
 // a few times that after SOR's update-based test).
 TEST(FilmReynoldsInvariance, RotatingTheEccentricityRotatesTheForce) {
-  const FilmSpec s = plain_film(0.5, 48, 12, CavitationKind::kReynolds);
+  const FilmSpec s = reynolds_film(0.5, 48, 12, CavitationKind::kReynolds);
   const double dphi = 2 * kPi / s.n_phi;
   const FilmKinematics k0 = displaced(s, 0.6, 0.0, 1000.0);
   const Eigen::Vector2d f0 = loads(s, k0).force_on_inner;
@@ -53,7 +53,7 @@ TEST(FilmReynoldsInvariance, RotatingTheEccentricityRotatesTheForce) {
 // radii the two differ only by O(c/R) terms (the thin-film model's own order; see
 // reynolds_grid.h): the difference must be below 3 c/R and shrink tenfold with c/R.
 double frame_difference(double radius_scale) {
-  FilmSpec s = plain_film(0.5, 48, 12, CavitationKind::kReynolds);
+  FilmSpec s = reynolds_film(0.5, 48, 12, CavitationKind::kReynolds);
   s.radius *= radius_scale;
   s.length *= radius_scale;
   s.profile = ProfileSpec{3, 0.3, 0.2, ProfileSurface::kBore};
@@ -88,7 +88,7 @@ TEST(FilmReynoldsInvariance, RotatingLobedRingEqualsCoRotatingFrame) {
 // With amplitude 0, R_i' = R_a' = 0 and the profile's rotation drops out: eq. (4) is
 // eq. (3); and the profile's effect vanishes continuously with the amplitude.
 TEST(FilmReynoldsInvariance, ZeroAmplitudeProfileIsTheCircularFilm) {
-  FilmSpec circular = plain_film(0.5, 48, 12, CavitationKind::kReynolds);
+  FilmSpec circular = reynolds_film(0.5, 48, 12, CavitationKind::kReynolds);
   FilmKinematics k = displaced(circular, 0.5, 0.4, 1000.0);
   k.omega_outer = 300.0;
   k.angle_outer = 0.7;
@@ -107,7 +107,7 @@ TEST(FilmReynoldsInvariance, ZeroAmplitudeProfileIsTheCircularFilm) {
 // variation across its width, so the relative force change must be O(w dp/dphi / p) --
 // below w / dphi here, and tenfold smaller for a zone ten times thinner.
 TEST(FilmReynoldsInvariance, AmbientZoneOnTheAmbientLineChangesNothing) {
-  FilmSpec s = plain_film(0.5, 48, 12, CavitationKind::kGumbel);
+  FilmSpec s = reynolds_film(0.5, 48, 12, CavitationKind::kGumbel);
   s.ambient_pressure = 1e9;
   const double dphi = 2 * kPi / s.n_phi;
   const FilmKinematics k = displaced(s, 0.5, 6 * dphi, 300.0);
@@ -165,7 +165,7 @@ Sweep sweep_edge(const FilmSpec& s, const FilmKinematics& k, bool phi_edge, bool
 }
 
 TEST(FilmReynoldsInvariance, ForceIsContinuousAsAZoneEdgeSlides) {
-  const FilmSpec s = plain_film(0.5, 48, 12, CavitationKind::kReynolds);
+  const FilmSpec s = reynolds_film(0.5, 48, 12, CavitationKind::kReynolds);
   const FilmKinematics k = displaced(s, 0.5, -kPi / 2, 1000.0);
   for (bool phi_edge : {true, false}) {
     const Sweep edge = sweep_edge(s, k, phi_edge, false);
@@ -182,7 +182,7 @@ TEST(FilmReynoldsInvariance, ForceIsContinuousAsAZoneEdgeSlides) {
 // velocity), for a pure squeeze film and on top of rotation, for every cavitation law.
 TEST(FilmReynoldsInvariance, SqueezeTowardTheBoreIsResisted) {
   for (auto cav : {CavitationKind::kGumbel, CavitationKind::kReynolds, CavitationKind::kSmooth}) {
-    const FilmSpec s = plain_film(0.5, 48, 12, cav);
+    const FilmSpec s = reynolds_film(0.5, 48, 12, cav);
     for (double omega : {0.0, 1000.0}) {
       for (double dir : {0.0, 1.0, 2.5}) {
         FilmKinematics k = displaced(s, 0.3, dir, omega);

@@ -17,14 +17,14 @@
 #include <numbers>
 
 #include "film/reynolds_film.h"
-#include "validation/film_reynolds_support.h"
+#include "support/reynolds_film_case.h"
 
 namespace whirl {
 namespace {
 
-using testing::displaced;
-using testing::plain_film;
-using testing::radial_tangential;
+using test::displaced;
+using test::reynolds_film;
+using test::radial_tangential;
 constexpr double kPi = std::numbers::pi;
 
 Eigen::Vector2d reynolds_rt(const FilmSpec& s, double eps, double omega) {
@@ -32,13 +32,6 @@ Eigen::Vector2d reynolds_rt(const FilmSpec& s, double eps, double omega) {
   auto ws = film->make_workspace();
   const FilmKinematics k = displaced(s, eps, 0.3, omega);
   return radial_tangential(k, film->compute(k, *ws).force_on_inner);
-}
-
-Eigen::Vector2d short_rt(const FilmSpec& s, double eps, double omega) {
-  const double f = s.viscosity * omega * s.radius * std::pow(s.length, 3) /
-                   (s.clearance * s.clearance);
-  return {-f * eps * eps / std::pow(1 - eps * eps, 2),
-          f * kPi * eps / (4 * std::pow(1 - eps * eps, 1.5))};
 }
 
 Eigen::Vector2d long_rt(const FilmSpec& s, double eps, double omega) {
@@ -56,8 +49,8 @@ TEST(FilmReynoldsLimits, TendsToShortBearingAsLengthVanishes) {
   const double eps = 0.5, omega = 1000.0;
   double previous = 0.0;
   for (double ld : {0.25, 0.125, 0.0625}) {
-    const FilmSpec s = plain_film(ld, 96, 24, CavitationKind::kGumbel);
-    const Eigen::Vector2d fd = reynolds_rt(s, eps, omega), cf = short_rt(s, eps, omega);
+    const FilmSpec s = reynolds_film(ld, 96, 24, CavitationKind::kGumbel);
+    const Eigen::Vector2d fd = reynolds_rt(s, eps, omega), cf = test::ocvirk_rt(s, eps, omega);
     const double error = (fd - cf).norm() / cf.norm();
     std::cout << "short: L/D " << ld << " rel. error " << error << "\n";
     if (previous > 0.0) {
@@ -74,7 +67,7 @@ TEST(FilmReynoldsLimits, TendsToLongBearingAsLengthGrows) {
   const double eps = 0.5, omega = 1000.0;
   double previous = 0.0;
   for (double ld : {4.0, 8.0, 16.0}) {
-    const FilmSpec s = plain_film(ld, 96, static_cast<int>(8 * ld), CavitationKind::kGumbel);
+    const FilmSpec s = reynolds_film(ld, 96, static_cast<int>(8 * ld), CavitationKind::kGumbel);
     const Eigen::Vector2d fd = reynolds_rt(s, eps, omega), cf = long_rt(s, eps, omega);
     const double error = (fd - cf).norm() / cf.norm();
     std::cout << "long: L/D " << ld << " rel. error " << error << "\n";
@@ -96,7 +89,7 @@ TEST(FilmReynoldsLimits, ForceConvergesAtSecondOrder) {
   double f[3];
   const int n_phi[3] = {24, 48, 96}, n_x[3] = {5, 11, 23};
   for (int g = 0; g < 3; ++g) {
-    FilmSpec s = plain_film(0.5, n_phi[g], n_x[g], CavitationKind::kGumbel);
+    FilmSpec s = reynolds_film(0.5, n_phi[g], n_x[g], CavitationKind::kGumbel);
     s.ambient_pressure = 1e9;
     f[g] = reynolds_rt(s, eps, omega).norm();
   }

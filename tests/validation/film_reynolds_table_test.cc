@@ -30,14 +30,14 @@
 #include <numbers>
 
 #include "film/reynolds_film.h"
-#include "validation/film_reynolds_support.h"
+#include "support/reynolds_film_case.h"
 
 namespace whirl {
 namespace {
 
-using testing::displaced;
-using testing::plain_film;
-using testing::radial_tangential;
+using test::displaced;
+using test::reynolds_film;
+using test::radial_tangential;
 constexpr double kPi = std::numbers::pi;
 
 struct Row {
@@ -49,7 +49,7 @@ struct Result {
 };
 
 Result solve(double ld, double eps, CavitationKind cavitation, int n_phi, int n_x) {
-  const FilmSpec s = plain_film(ld, n_phi, n_x, cavitation);
+  const FilmSpec s = reynolds_film(ld, n_phi, n_x, cavitation);
   auto film = make_reynolds_film(s);
   auto ws = film->make_workspace();
   const double omega = 1000.0;

@@ -18,22 +18,22 @@
 #include <numbers>
 
 #include "film/short_film.h"
-#include "film_reynolds_support.h"
-#include "short_bearing_stability.h"
 #include "stability/bearing_analysis.h"
+#include "support/reynolds_film_case.h"
+#include "support/short_bearing_stability.h"
 
 namespace whirl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 // The short film of the stability tests (short_bearing_stability.h): L/D = 0.25.
-constexpr testing::ShortBearingGeometry kGeometry;
+constexpr test::ShortBearingGeometry kGeometry;
 constexpr double kR = kGeometry.radius, kL = kGeometry.length, kC = kGeometry.clearance,
                  kEta = kGeometry.viscosity;
 constexpr double kSpeedHz = 100.0;
 constexpr double kOmega = 2.0 * kPi * kSpeedHz;
 
-FilmSpec spec() { return testing::short_film(kGeometry); }
+FilmSpec spec() { return test::short_film(kGeometry); }
 
 double radial_force(double eps) {
   return kEta * kOmega * kR * std::pow(kL, 3) * eps * eps / (kC * kC * std::pow(1 - eps * eps, 2));
@@ -54,8 +54,8 @@ TEST(ShortBearingValidation, OcvirkForces) {
   auto ws = film.make_workspace();
   for (double eps : {0.05, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95}) {
     for (double psi : {-1.2, 0.0, 2.5}) {
-      const FilmKinematics k = testing::displaced(spec(), eps, psi, kOmega);
-      const Eigen::Vector2d f = testing::radial_tangential(k, film.compute(k, *ws).force_on_inner);
+      const FilmKinematics k = test::displaced(spec(), eps, psi, kOmega);
+      const Eigen::Vector2d f = test::radial_tangential(k, film.compute(k, *ws).force_on_inner);
       // The film pushes the journal back toward the centre and forward in the sense of rotation.
       EXPECT_NEAR(f(0), -radial_force(eps), kForceTolerance * load_capacity(eps)) << "eps " << eps;
       EXPECT_NEAR(f(1), tangential_force(eps), kForceTolerance * load_capacity(eps)) << "eps " << eps;
@@ -123,11 +123,11 @@ TEST(ShortBearingValidation, EquilibriumAttitudeAndSommerfeld) {
 // Friswell et al. (2010), Sec. 5.5.2: short-bearing coefficients in terms of eps
 // (short_bearing_stability.h).
 Eigen::Matrix2d friswell_stiffness(double eps, double load) {
-  return load / kC * testing::short_bearing_coefficients(eps).a;
+  return load / kC * test::short_bearing_coefficients(eps).a;
 }
 
 Eigen::Matrix2d friswell_damping(double eps, double load) {
-  return load / (kC * kOmega) * testing::short_bearing_coefficients(eps).b;
+  return load / (kC * kOmega) * test::short_bearing_coefficients(eps).b;
 }
 
 // Central differences with the step 1e-3 (c - |e|): truncation ~(1e-3)^2 / 6 ~ 2e-7 relative

@@ -27,6 +27,7 @@
 #include "stability/bearing_analysis.h"
 #include "stability/linearize.h"
 #include "stability/operating_point.h"
+#include "support/film_spec.h"
 #include "support/journal_case.h"
 
 namespace whirl {
@@ -37,15 +38,8 @@ constexpr double kGravity = 9.81;
 
 // The Laval film of paper App. A.1 (r = 9 mm, L = 10 mm, psi = 3.58e-3, eta = 6.4 mPa s).
 FilmSpec laval_film(FilmModelKind model) {
-  FilmSpec f;
-  f.radius = 9e-3;
-  f.length = 10e-3;
-  f.clearance = 3.58e-3 * 9e-3;
-  f.viscosity = 6.4e-3;
-  f.model = model;
+  FilmSpec f = test::laval_film(model);
   f.cavitation = model == FilmModelKind::kReynolds ? CavitationKind::kSmooth : CavitationKind::kGumbel;
-  f.n_phi = 48;
-  f.n_x = 12;
   return f;
 }
 

@@ -24,7 +24,7 @@
 #include <limits>
 #include <numbers>
 
-#include "short_bearing_stability.h"
+#include "support/short_bearing_stability.h"
 #include "stability/campbell.h"
 #include "stability/operating_point.h"
 
@@ -32,27 +32,27 @@ namespace whirl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-const testing::ShortBearingGeometry kGeometry;
+const test::ShortBearingGeometry kGeometry;
 // Threshold speeds are searched in 60..2000 Hz: below 60 Hz the static eccentricity under this
 // load exceeds ~0.756 (gamma^2 < 0, stable), so both criteria change sign once in between.
 constexpr double kBracketLow = 2 * kPi * 60, kBracketHigh = 2 * kPi * 2000;
 
 CaseSpec jeffcott_rotor(double shaft_stiffness) {
   CaseSpec spec;
-  spec.rotor.gravity = {0.0, -testing::kGravity};
+  spec.rotor.gravity = {0.0, -test::kGravity};
   NodeSpec journal, disk;
   journal.name = "journal";
   journal.mass = 0.0;
   disk.name = "disk";
   disk.x = 0.1;
-  disk.mass = testing::kRotorMass;
+  disk.mass = test::kRotorMass;
   spec.rotor.nodes = {journal, disk};
   SpringSpec shaft;
   shaft.node_a = 0;
   shaft.node_b = 1;
   shaft.stiffness = shaft_stiffness;
   spec.rotor.springs.push_back(shaft);
-  spec.bearings.push_back(testing::short_bearing(kGeometry, 0));
+  spec.bearings.push_back(test::short_bearing(kGeometry, 0));
   return spec;
 }
 
@@ -62,16 +62,16 @@ struct Threshold {
 
 // The series-spring threshold: m gamma^2 Omega^2 = k_s K_eff / (k_s + K_eff) at eps(Omega).
 Threshold series_spring_threshold(double shaft_stiffness) {
-  const double load = testing::kRotorMass * testing::kGravity, f_over_c = load / kGeometry.clearance;
+  const double load = test::kRotorMass * test::kGravity, f_over_c = load / kGeometry.clearance;
   auto margin = [&](double w) {
-    const testing::LundThreshold l =
-        testing::lund_threshold(testing::static_eccentricity(kGeometry, w, load));
+    const test::LundThreshold l =
+        test::lund_threshold(test::static_eccentricity(kGeometry, w, load));
     const double k_eff = l.kappa * f_over_c;
-    return testing::kRotorMass * l.gamma2 * w * w - shaft_stiffness * k_eff / (shaft_stiffness + k_eff);
+    return test::kRotorMass * l.gamma2 * w * w - shaft_stiffness * k_eff / (shaft_stiffness + k_eff);
   };
-  const double omega = testing::bisect(margin, kBracketLow, kBracketHigh);
-  const double eps = testing::static_eccentricity(kGeometry, omega, load);
-  return {omega / (2 * kPi), std::sqrt(testing::lund_threshold(eps).gamma2) * omega / (2 * kPi), eps};
+  const double omega = test::bisect(margin, kBracketLow, kBracketHigh);
+  const double eps = test::static_eccentricity(kGeometry, omega, load);
+  return {omega / (2 * kPi), std::sqrt(test::lund_threshold(eps).gamma2) * omega / (2 * kPi), eps};
 }
 
 TEST(JeffcottShortBearing, NearlyRigidShaftRecoversLundsRigidRotorThreshold) {
@@ -79,7 +79,7 @@ TEST(JeffcottShortBearing, NearlyRigidShaftRecoversLundsRigidRotorThreshold) {
   // k_s -> inf; at k_s = 1e12 N/m (3e5 x the film's K_eff ~ 3.2e6 N/m) the threshold moves by
   // O(K_eff / k_s) ~ 3e-6 relative, inside the 1e-4 asked.
   const double rigid =
-      testing::rigid_rotor_threshold(kGeometry, testing::kRotorMass, testing::kRotorMass * testing::kGravity,
+      test::rigid_rotor_threshold(kGeometry, test::kRotorMass, test::kRotorMass * test::kGravity,
                                      kBracketLow, kBracketHigh);
   EXPECT_NEAR(series_spring_threshold(1e12).speed_hz, rigid / (2 * kPi), 1e-4 * rigid / (2 * kPi));
 }
@@ -98,7 +98,7 @@ TEST(JeffcottShortBearing, OnsetEqualsSeriesSpringLundCriterion) {
 
     const Model model = build_model(jeffcott_rotor(shaft_stiffness));
     // Disk whirl (forward, backward) and the first-order journal roots: at most 4 modes.
-    const CampbellResult r = testing::sweep_around_onset(model, expected.speed_hz, 4);
+    const CampbellResult r = test::sweep_around_onset(model, expected.speed_hz, 4);
     for (const SpeedStatus& s : r.status) EXPECT_TRUE(s.ok) << s.message;
     ASSERT_TRUE(r.onset);
     EXPECT_FALSE(r.onset_below_range);

@@ -16,24 +16,24 @@
 
 #include "stability/campbell.h"
 #include "stability/operating_point.h"
-#include "short_bearing_stability.h"
+#include "support/short_bearing_stability.h"
 #include "support/journal_case.h"
 
 namespace whirl {
 namespace {
 
-using testing::bisect;
-using testing::kGravity;
-using testing::kRotorMass;
-using testing::lund_threshold;
+using test::bisect;
+using test::kGravity;
+using test::kRotorMass;
+using test::lund_threshold;
 
 constexpr double kPi = std::numbers::pi;
-const testing::ShortBearingGeometry kGeometry;
+const test::ShortBearingGeometry kGeometry;
 
-double eccentricity(double omega, double load) { return testing::static_eccentricity(kGeometry, omega, load); }
+double eccentricity(double omega, double load) { return test::static_eccentricity(kGeometry, omega, load); }
 
 CaseSpec short_bearing_rotor(double mass, double gravity) {
-  return test::journal_in_bearing(mass, testing::short_bearing(kGeometry, 0), gravity);
+  return test::journal_in_bearing(mass, test::short_bearing(kGeometry, 0), gravity);
 }
 
 TEST(LundShortBearing, ClosedFormCriterionChangesSignNear0756) {
@@ -46,12 +46,12 @@ TEST(LundShortBearing, ClosedFormCriterionChangesSignNear0756) {
 TEST(LundShortBearing, OnsetSpeedMatchesLundCriterion) {
   const double load = kRotorMass * kGravity;
   const double omega_c =
-      testing::rigid_rotor_threshold(kGeometry, kRotorMass, load, 2 * kPi * 60, 2 * kPi * 2000);
+      test::rigid_rotor_threshold(kGeometry, kRotorMass, load, 2 * kPi * 60, 2 * kPi * 2000);
   const double onset_hz = omega_c / (2 * kPi);
   ASSERT_LT(eccentricity(omega_c, load), 0.756);
 
   const Model model = build_model(short_bearing_rotor(kRotorMass, kGravity));
-  const CampbellResult r = testing::sweep_around_onset(model, onset_hz, 2);
+  const CampbellResult r = test::sweep_around_onset(model, onset_hz, 2);
   for (const SpeedStatus& s : r.status) EXPECT_TRUE(s.ok) << s.message;
   ASSERT_TRUE(r.onset);
   EXPECT_FALSE(r.onset_below_range);

@@ -12,7 +12,7 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_test_support.h"
+#include "support/cli_run.h"
 
 namespace whirl::test {
 namespace {

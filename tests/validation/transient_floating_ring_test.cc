@@ -15,6 +15,7 @@
 
 #include "io/case_reader.h"
 #include "support/floating_ring_case.h"
+#include "support/runup_options.h"
 #include "transient/runup.h"
 
 namespace whirl {
@@ -27,8 +28,7 @@ constexpr double kRatio = kA / (kA + kB);
 
 TEST(FloatingRing, MasslessRingSpeedIsThePetroffTorqueBalance) {
   const Model model = build_model(read_case_string(test::kFloatingRingCase, "ring.toml"));
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.settle_time = 0.0;  // from rest: IDACalcIC must find the algebraic ring speed at once
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;
@@ -44,8 +44,7 @@ TEST(FloatingRing, RingSpinsUpWithThePetroffTimeConstant) {
   const double inertia = tau * 2.0 * std::numbers::pi * kEta * (kA + kB);
   const Model model = build_model(read_case_string(
       test::kFloatingRingCase, "ring.toml", {fmt::format("bearings.0.ring_polar_inertia={}", inertia)}));
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.settle_time = 0.0;
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;

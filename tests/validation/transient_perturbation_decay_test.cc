@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include "support/laval_case.h"
+#include "support/runup_options.h"
 #include "transient/runup.h"
 
 namespace whirl {
@@ -113,8 +114,7 @@ double measured_rate(const Model& m, const Linearization& lin, const Mode& mode,
   double journal = 0.0;
   for (const auto& b : m.bearings) journal = std::max({journal, std::abs(z(b.dofs[0])), std::abs(z(b.dofs[1]))});
   z *= 1e-3 * kClearance / journal;
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   ModelState s0 = lin.equilibrium;
   s0.q += z.head(n).real();
   s0.v = z.tail(n).real();

@@ -16,6 +16,7 @@
 
 #include "model/model.h"
 #include "support/laval_case.h"
+#include "support/runup_options.h"
 #include "transient/runup.h"
 
 namespace whirl {
@@ -51,8 +52,7 @@ duration = 0.04
 sample_rate = 5000
 )"},
                                                set));
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.settle_time = 0.0;
   const RunupResult r = run_runup(m, o);
   EXPECT_EQ(r.status, RunupStatus::kCompleted) << r.message;

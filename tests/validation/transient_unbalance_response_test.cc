@@ -15,6 +15,7 @@
 
 #include "io/case_reader.h"
 #include "support/laval_case.h"
+#include "support/runup_options.h"
 #include "transient/runup.h"
 
 namespace whirl {
@@ -134,8 +135,7 @@ std::pair<double, cd> fit(const Recording& r, int channel, double omega, std::si
 void expect_steady_response(const CaseSpec& spec, const std::vector<std::string>& channels) {
   const Model model = build_model(spec);
   const Harmonic ref = harmonic_response(model);
-  RunupOptions o;
-  o.quiet = true;
+  RunupOptions o = test::quiet();
   o.settle_time = 0.0;  // start at rest: the transient is part of the recording
   const RunupResult r = run_runup(model, o);
   ASSERT_EQ(r.status, RunupStatus::kCompleted) << r.message;

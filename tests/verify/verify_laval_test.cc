@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_test_support.h"
+#include "support/cli_run.h"
 
 namespace whirl::test {
 namespace {

@@ -36,8 +36,9 @@
 #include "io/case_spec.h"
 #include "stability/campbell.h"
 #include "stability/operating_point.h"
+#include "support/film_spec.h"
 
-namespace whirl::testing {
+namespace whirl::test {
 
 inline constexpr double kShortPi = std::numbers::pi;
 
@@ -48,14 +49,7 @@ struct ShortBearingGeometry {
 };
 
 inline FilmSpec short_film(const ShortBearingGeometry& g) {
-  FilmSpec f;
-  f.radius = g.radius;
-  f.length = g.length;
-  f.clearance = g.clearance;
-  f.viscosity = g.viscosity;
-  f.model = FilmModelKind::kShort;
-  f.cavitation = CavitationKind::kGumbel;
-  return f;
+  return plain_film(g.radius, g.length, g.clearance, g.viscosity);
 }
 
 // The journal bearing "bearing" with that film at rotor node `node`.
@@ -150,4 +144,4 @@ inline CampbellResult sweep_around_onset(const Model& model, double onset_hz, in
   return run_campbell([&](double s) { return linearize_at_equilibrium(model, s); }, o);
 }
 
-}  // namespace whirl::testing
+}  // namespace whirl::test

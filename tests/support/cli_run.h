@@ -1,8 +1,9 @@
-// Runs the whirl executable on a case written to a temporary file and captures its exit
-// code, stdout and stderr, for the CLI tests.
+// The CLI tests' runner: the whirl executable (or any command line) run in a fresh directory
+// with its exit code, stdout and stderr captured, and case files written to temporary files.
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -25,21 +26,25 @@ inline std::string read_file(const std::filesystem::path& path) {
   return s.str();
 }
 
-// Runs `whirl ARGS` in a fresh directory under the test's temp dir.
-inline CliRun run_whirl(const std::string& args) {
+// Runs the shell command line COMMAND in a fresh directory under the test's temp dir.
+inline CliRun run_command(const std::string& command) {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("whirl_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::create_directories(dir);
-  const std::string command = std::string("cd ") + dir.string() + " && " + WHIRL_EXE + " " + args +
-                              " >stdout.txt 2>stderr.txt";
-  const int status = std::system(command.c_str());
+  const int status =
+      std::system(("cd " + dir.string() + " && " + command + " >stdout.txt 2>stderr.txt").c_str());
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   run.out = read_file(dir / "stdout.txt");
   run.err = read_file(dir / "stderr.txt");
   std::filesystem::remove_all(dir);
   return run;
+}
+
+// Runs `whirl ARGS` as run_command() does.
+inline CliRun run_whirl(const std::string& args) {
+  return run_command(std::string(WHIRL_EXE) + " " + args);
 }
 
 // Writes TEXT to a uniquely named case file and returns its absolute path.
