@@ -19,12 +19,9 @@
 #include "film/reynolds_film.h"
 #include "support/reynolds_film_case.h"
 
-namespace whirl {
+namespace whirl::test {
 namespace {
 
-using test::displaced;
-using test::reynolds_film;
-using test::radial_tangential;
 constexpr double kPi = std::numbers::pi;
 
 FilmSpec on_grid(FilmSpec s, PhiGridKind grid) {
@@ -52,7 +49,7 @@ TEST(FilmReynoldsGapGrid, MatchesTheShortBearingNearlyClosed) {
   const double axial = 1.0 - 1.0 / ((s.n_x + 1.0) * (s.n_x + 1.0));
   for (double eps : {0.9, 0.99, 0.999}) {
     const FilmKinematics k = displaced(s, eps, 0.3, omega);
-    const Eigen::Vector2d cf = axial * test::ocvirk_rt(s, eps, omega);
+    const Eigen::Vector2d cf = axial * ocvirk_rt(s, eps, omega);
     const Eigen::Vector2d gap = radial_tangential(k, force(on_grid(s, PhiGridKind::kGap), k));
     const Eigen::Vector2d uni = radial_tangential(k, force(s, k));
     const double e_gap = (gap - cf).norm() / cf.norm(), e_uni = (uni - cf).norm() / cf.norm();
@@ -178,4 +175,4 @@ TEST(FilmReynoldsGapGrid, LobedBoreReachesTheFineGridLimit) {
 }
 
 }  // namespace
-}  // namespace whirl
+}  // namespace whirl::test

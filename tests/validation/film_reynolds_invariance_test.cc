@@ -13,11 +13,9 @@
 #include "film/reynolds_film.h"
 #include "support/reynolds_film_case.h"
 
-namespace whirl {
+namespace whirl::test {
 namespace {
 
-using test::displaced;
-using test::reynolds_film;
 constexpr double kPi = std::numbers::pi;
 
 Eigen::Matrix2d rotation(double a) {
@@ -202,4 +200,4 @@ TEST(FilmReynoldsInvariance, SqueezeTowardTheBoreIsResisted) {
 }
 
 }  // namespace
-}  // namespace whirl
+}  // namespace whirl::test

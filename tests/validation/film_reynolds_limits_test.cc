@@ -19,12 +19,9 @@
 #include "film/reynolds_film.h"
 #include "support/reynolds_film_case.h"
 
-namespace whirl {
+namespace whirl::test {
 namespace {
 
-using test::displaced;
-using test::reynolds_film;
-using test::radial_tangential;
 constexpr double kPi = std::numbers::pi;
 
 Eigen::Vector2d reynolds_rt(const FilmSpec& s, double eps, double omega) {
@@ -50,7 +47,7 @@ TEST(FilmReynoldsLimits, TendsToShortBearingAsLengthVanishes) {
   double previous = 0.0;
   for (double ld : {0.25, 0.125, 0.0625}) {
     const FilmSpec s = reynolds_film(ld, 96, 24, CavitationKind::kGumbel);
-    const Eigen::Vector2d fd = reynolds_rt(s, eps, omega), cf = test::ocvirk_rt(s, eps, omega);
+    const Eigen::Vector2d fd = reynolds_rt(s, eps, omega), cf = ocvirk_rt(s, eps, omega);
     const double error = (fd - cf).norm() / cf.norm();
     std::cout << "short: L/D " << ld << " rel. error " << error << "\n";
     if (previous > 0.0) {
@@ -100,4 +97,4 @@ TEST(FilmReynoldsLimits, ForceConvergesAtSecondOrder) {
 }
 
 }  // namespace
-}  // namespace whirl
+}  // namespace whirl::test

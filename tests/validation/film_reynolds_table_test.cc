@@ -32,12 +32,9 @@
 #include "film/reynolds_film.h"
 #include "support/reynolds_film_case.h"
 
-namespace whirl {
+namespace whirl::test {
 namespace {
 
-using test::displaced;
-using test::reynolds_film;
-using test::radial_tangential;
 constexpr double kPi = std::numbers::pi;
 
 struct Row {
@@ -110,4 +107,4 @@ TEST(FilmReynoldsTable, GridErrorBelowTheTableTolerance) {
 }
 
 }  // namespace
-}  // namespace whirl
+}  // namespace whirl::test
