@@ -51,6 +51,17 @@ class RecordingFilm final : public FilmModel {
 FilmSpec inner_film() { return test::plain_film(3.75e-3, 5e-3, 12.5e-6, 6.4e-3); }
 FilmSpec outer_film() { return test::plain_film(6.5e-3, 8e-3, 35e-6, 6.4e-3); }
 
+// The turbine ring bearing with those films and a 3 g ring.
+BearingSpec turbine_ring() {
+  BearingSpec spec;
+  spec.name = "turbine";
+  spec.kind = BearingKind::kFloatingRing;
+  spec.inner = inner_film();
+  spec.outer = outer_film();
+  spec.ring_mass = 3e-3;
+  return spec;
+}
+
 struct Recorded {
   std::shared_ptr<FilmKinematics> inner = std::make_shared<FilmKinematics>();
   std::shared_ptr<FilmKinematics> outer = std::make_shared<FilmKinematics>();
@@ -124,12 +135,7 @@ TEST(FloatingRingBearing, RingTorqueSignWithShortFilms) {
   // Petroff drag of real (short) films on a centred ring: a ring at rest is driven by the
   // shaft (torque > 0 about +x for Omega > 0); a ring turning with the shaft feels only
   // the housing's drag (< 0); in between the torque vanishes (the ring's running speed).
-  BearingSpec spec;
-  spec.name = "turbine";
-  spec.kind = BearingKind::kFloatingRing;
-  spec.inner = inner_film();
-  spec.outer = outer_film();
-  spec.ring_mass = 3e-3;
+  BearingSpec spec = turbine_ring();
   const auto b = make_bearing(spec);
   auto ws = b->make_workspace();
   BearingInput in;
@@ -160,12 +166,7 @@ TEST(FloatingRingBearing, RingTorqueSignWithShortFilms) {
 // finite-difference noise, which showed up as a spurious real eigenvalue of ~+3e-3 1/s in the
 // turbocharger). A lobed ring bore makes the loads depend on the angle.
 TEST(FloatingRingBearing, RingAngleColumnOnlyWithAProfileOnTheRing) {
-  BearingSpec spec;
-  spec.name = "turbine";
-  spec.kind = BearingKind::kFloatingRing;
-  spec.inner = inner_film();
-  spec.outer = outer_film();
-  spec.ring_mass = 3e-3;
+  BearingSpec spec = turbine_ring();
   BearingInput in;
   in.position << 5e-6, -3e-6, 12e-6, -8e-6;
   in.shaft_speed = 6000.0;
@@ -194,14 +195,9 @@ TEST(FloatingRingBearing, RingAngleColumnOnlyWithAProfileOnTheRing) {
 // i.e. ring_angle = -dF/dtheta from the stiffness and damping columns (DESIGN.md 2 signs).
 // A circular ring (no profile) has exactly zero there (RingAngleColumnOnlyWithAProfileOnTheRing).
 TEST(FloatingRingBearing, LobedRingAngleColumnIsTheDerivativeOfTheLoads) {
-  BearingSpec spec;
-  spec.name = "turbine";
-  spec.kind = BearingKind::kFloatingRing;
-  spec.inner = inner_film();
-  spec.outer = outer_film();
+  BearingSpec spec = turbine_ring();
   spec.inner.profile = ProfileSpec{3, 0.2, 0.3, ProfileSurface::kBore};     // ring bore
   spec.outer.profile = ProfileSpec{3, 0.15, -0.2, ProfileSurface::kJournal};  // ring outside
-  spec.ring_mass = 3e-3;
   const auto b = make_bearing(spec);
   ASSERT_TRUE(b->loads_depend_on_ring_angle());
   auto ws = b->make_workspace();
