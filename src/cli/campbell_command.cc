@@ -4,7 +4,9 @@
 
 #include "campbell_output.h"
 #include "command_context.h"
+#include "case_requirements.h"
 #include "commands.h"
+#include "list_option.h"
 
 namespace whirl::cli {
 namespace {
@@ -17,6 +19,8 @@ struct CampbellCommandOptions {
 int run_campbell_command(const CampbellCommandOptions& o) {
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
+  if (o.speeds.empty()) require_case_parts(spec, "campbell", {.campbell_speeds = true});
+  else parse_speed_list("--speeds", o.speeds);  // refused before the model is built
   const Model model = build_model(spec);
   const CampbellResult result = sweep_campbell(context, model, o.speeds);
   nlohmann::json summary = campbell_json(result);

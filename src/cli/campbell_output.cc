@@ -45,6 +45,10 @@ std::string onset_marks(const CampbellResult& result, double y) {
       result.onset->speed_hz, y);
 }
 
+// A CSV field: the number, or empty where it is not finite (the log decrement of an
+// overdamped mode, which has no oscillation to decrement).
+std::string csv_number(double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string(); }
+
 }  // namespace
 
 nlohmann::json campbell_json(const CampbellResult& result) {
@@ -98,7 +102,7 @@ CampbellResult sweep_campbell(const CommandContext& context, const Model& model,
                               const std::string& speeds_override) {
   CampbellOptions options;
   options.speeds_hz = speeds_override.empty() ? model.spec.campbell.speeds_hz
-                                              : parse_number_list("--speeds", speeds_override);
+                                              : parse_speed_list("--speeds", speeds_override);
   options.modal.modes = model.spec.campbell.modes;
   options.threads = context.options().threads;
   options.progress = [&context](int done, int total) {
@@ -114,7 +118,8 @@ void write_campbell_artifacts(const CommandContext& context, const CampbellResul
   const auto& dir = context.out();
   {
     std::ofstream csv(dir / "campbell.csv");
-    csv << "speed [Hz],mode id,frequency [Hz],real part [1/s],damping ratio [-],log decrement [-],whirl,label\n";
+    csv << "speed [Hz],mode id,frequency [Hz],real part [1/s],damping ratio [-],"
+           "log decrement [-] (empty: overdamped),whirl,label\n";
     std::ofstream dat(dir / "campbell_modes.dat");
     dat << "# one block per mode id: speed [Hz], frequency [Hz], real part [1/s], damping ratio, "
            "whirl (1 forward, -1 backward, 0 mixed, 2 none)\n";
@@ -123,8 +128,8 @@ void write_campbell_artifacts(const CommandContext& context, const CampbellResul
       for (size_t k = 0; k < result.speeds_hz.size(); ++k) {
         if (std::isnan(m.frequency_hz[k])) continue;
         csv << fmt::format("{},{},{},{},{},{},{},{}\n", result.speeds_hz[k], m.id, m.frequency_hz[k],
-                           m.real_part[k], m.damping_ratio[k], m.log_decrement[k],
-                           to_string(m.whirl[k]), to_string(m.label[k]));
+                           csv_number(m.real_part[k]), csv_number(m.damping_ratio[k]),
+                           csv_number(m.log_decrement[k]), to_string(m.whirl[k]), to_string(m.label[k]));
         dat << fmt::format("{} {} {} {} {}\n", result.speeds_hz[k], m.frequency_hz[k],
                            m.real_part[k], m.damping_ratio[k], whirl_code(m.whirl[k]));
       }

@@ -10,10 +10,12 @@
 #include <iostream>
 
 #include "io/case_reader.h"
+#include "output_check.h"
 
 namespace whirl::cli {
 
 void add_common_options(CLI::App& command, CommonOptions& options) {
+  options.command = command.get_name();
   command.add_option("CASE", options.case_file, "case file (TOML)")->required();
   command.add_option("--out", options.out_dir, "directory for artifacts (CSV, JSON, plots)");
   command.add_flag("--json", options.json, "print the summary as one JSON document on stdout");
@@ -26,7 +28,11 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
 
 CommandContext::CommandContext(const CommonOptions& options) : options_(options) {}
 
-CaseSpec CommandContext::read_case() const { return whirl::read_case(options_.case_file, options_.sets); }
+CaseSpec CommandContext::read_case() const {
+  CaseSpec spec = whirl::read_case(options_.case_file, options_.sets);
+  check_output_directory(options_.out_dir, output_files(options_.command));
+  return spec;
+}
 
 const std::filesystem::path& CommandContext::out() const {
   if (out_.empty()) {

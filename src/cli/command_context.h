@@ -29,6 +29,7 @@ struct CommonOptions {
   std::vector<std::string> sets;
   int threads = 1;
   bool quiet = false;
+  std::string command;  // the subcommand's name: which files --out must be able to take
 };
 
 // Adds --out, --json, --set, --threads, --quiet and the CASE positional to a subcommand.
@@ -38,7 +39,8 @@ class CommandContext {
  public:
   explicit CommandContext(const CommonOptions& options);
   const CommonOptions& options() const { return options_; }
-  // Reads and validates the case with the --set overrides; throws InputError.
+  // Reads and validates the case with the --set overrides, then checks that --out can take
+  // the command's files (output_check.h); throws InputError.
   CaseSpec read_case() const;
   bool has_out() const { return !options_.out_dir.empty(); }
   // The --out directory, created on first use.

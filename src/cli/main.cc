@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "command_context.h"
+#include "command_word.h"
 #include "commands.h"
 #include "film/film_model.h"
 #include "film/reynolds_film.h"
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
   add_runup_command(app, action);
   add_verify_command(app, action);
   add_screen_command(app, action);
+  if (const auto unknown = unknown_command_word(app, argc, argv)) {
+    fmt::print(stderr, "{}\n", *unknown);
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

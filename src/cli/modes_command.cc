@@ -6,6 +6,7 @@
 #include "command_context.h"
 #include "commands.h"
 #include "linearizer.h"
+#include "list_option.h"
 #include "stability/modal_solver.h"
 
 namespace whirl::cli {
@@ -17,6 +18,7 @@ struct ModesOptions {
 };
 
 int run_modes(const ModesOptions& o) {
+  check_speed("--speed", o.speed_hz);
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
   const Model model = build_model(spec);

@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include "command_context.h"
+#include "case_requirements.h"
 #include "commands.h"
 #include "list_option.h"
 #include "runup_execution.h"
 #include "runup_output.h"
+#include "stop_signal.h"
 
 namespace whirl::cli {
 namespace {
@@ -18,8 +20,11 @@ struct RunupCommandOptions {
 };
 
 int run_runup_command(const RunupCommandOptions& o) {
+  install_stop_handlers();  // before anything: a signal during the start keeps what exists
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
+  require_case_parts(spec, "runup", {.runup = true});
+  const std::vector<double> orbits = parse_orbit_speeds(o.orbits);
   const Model model = build_model(spec);
   const RunupExecution run = execute_runup(context, model);
 
@@ -37,8 +42,7 @@ int run_runup_command(const RunupCommandOptions& o) {
     }
   }
   if (context.has_out()) {
-    const std::vector<double> orbit_speeds = o.orbits.empty() ? default_orbit_speeds(run.result)
-                                    : parse_number_list("--orbits", o.orbits);
+    const std::vector<double> orbit_speeds = o.orbits.empty() ? default_orbit_speeds(run.result) : orbits;
     if (run.analysis) write_spectrogram(context, run.result, *run.analysis, spec.name + ": run-up spectrogram");
     write_orbits_and_histories(context, model, run.result, orbit_speeds, o.revolutions, spec.name);
   }

@@ -11,6 +11,7 @@
 #include "screen_designs.h"
 #include "screen_evaluation.h"
 #include "screen_output.h"
+#include "screen_lock.h"
 #include "screen_runner.h"
 #include "stop_signal.h"
 #include "verify_analysis.h"
@@ -45,6 +46,7 @@ nlohmann::json verify_best(const CommandContext& context, const ScreenTable& tab
     CommonOptions options = context.options();
     options.sets = d["overrides"].get<std::vector<std::string>>();
     options.json = false;
+    options.command = "verify";  // the files --out must take (output_check.h)
     options.out_dir = context.has_out() ? (context.out() / "verify_top" / fmt::format("design_{}", index)).string() : "";
     const CommandContext design_context(options);
     nlohmann::json entry = {{"index", index}, {"rank", r + 1}, {"values", d["values"]}};
@@ -71,6 +73,7 @@ nlohmann::json verify_best(const CommandContext& context, const ScreenTable& tab
 
 int run_screen(const ScreenOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
   // Every rank reads the case and builds the same grid; bad input ends them all alike.
   const CaseSpec base = CommandContext(o.common).read_case();
   const ScreenGrid grid(base, o.grid);
@@ -83,7 +86,12 @@ int run_screen(const ScreenOptions& o) {
     return kSuccess;
   }
   const CommandContext context(o.common);
-  install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
+  ScreenLock lock;
+  if (context.has_out() && !lock.acquire(context.out(), [&](const std::string& s) { context.say(s); })) {
+    processes.run({}, 1, task, {});  // release the other ranks
+    context.say("whirl screen: interrupted while waiting for the other screen; nothing computed");
+    return 130;
+  }
 
   // Resume: the designs of an earlier run with the same overrides are not computed again.
   std::vector<std::optional<nlohmann::json>> lines(grid.size());

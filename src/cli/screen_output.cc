@@ -27,7 +27,10 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string csv_number(const nlohmann::json& v) { return v.is_number() ? fmt::format("{}", v.get<double>()) : ""; }
+// Empty for null and for a non-finite number (which JSON would also write as null).
+std::string csv_number(const nlohmann::json& v) {
+  return v.is_number() && std::isfinite(v.get<double>()) ? fmt::format("{}", v.get<double>()) : "";
+}
 
 bool is_ok(const nlohmann::json& d) { return d.value("status", "") == "ok"; }
 

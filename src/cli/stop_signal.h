@@ -1,6 +1,7 @@
 // Ctrl-C and SIGTERM ask long work to stop cleanly and keep what it computed. Only the
-// commands that poll the flag (run-ups, screens) install the handlers; the others keep the
-// default action and simply end.
+// commands that poll the flag (runup, verify, screen) install the handlers, as their first
+// step, so that a signal during the case reading or the start equilibrium is kept until the
+// run-up polls it; the others keep the default action and simply end.
 #pragma once
 
 #include <atomic>

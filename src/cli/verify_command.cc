@@ -3,15 +3,19 @@
 #include <fmt/format.h>
 
 #include "command_context.h"
+#include "case_requirements.h"
 #include "commands.h"
+#include "stop_signal.h"
 #include "verify_analysis.h"
 
 namespace whirl::cli {
 namespace {
 
 int run_verify(const CommonOptions& options) {
+  install_stop_handlers();  // before anything: a signal during the start keeps what exists
   const CommandContext context(options);
   const CaseSpec spec = context.read_case();
+  require_case_parts(spec, "verify", {.runup = true, .campbell_speeds = true});
   const Model model = build_model(spec);
   const VerifyReport report = verify_model(context, model);
   if (!options.json && !options.quiet)

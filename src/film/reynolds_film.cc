@@ -180,21 +180,29 @@ class ReynoldsFilm final : public FilmModel {
     if (!ws.klu) ws.klu = std::make_unique<ReynoldsKluSolver>(grid_);
     ws.stats.solver = ReynoldsSolverKind::kKlu;
     const bool warm = had_field && !ws.stats.fell_back;
-    const int its = ws.klu->solve(ws.stencil, law, p_ref, options_.tolerance,
-                                  options_.max_iterations, warm, ws.p);
-    ws.stats.iterations = its;
-    if (its < 0 || !ws.p.allFinite()) {
-      throw ReynoldsConvergenceError(fmt::format(
-          "reynolds film: pressure solve did not converge ({}{}, cavitation {}, {} grid {}x{}) "
+    // A singular factorization is numerical trouble of this state (e.g. a clearance so small
+    // that h^3 underflows), reported as a failed solve with the state, not as an internal error.
+    const auto failure = [&](const std::string& why) {
+      return ReynoldsConvergenceError(fmt::format(
+          "reynolds film: pressure solve {} ({}{}, cavitation {}, {} grid {}x{}, clearance {:.6g} m) "
           "at e = ({:.6g}, {:.6g}) m (eccentricity ratio {:.6g}), e' = ({:.6g}, {:.6g}) m/s, "
           "omega_inner = {:.6g} rad/s, omega_outer = {:.6g} rad/s",
-          solver_name(ReynoldsSolverKind::kKlu),
-          ws.stats.fell_back ? " after projected SOR failed" : "",
-          cavitation_name(spec_.cavitation),
-          spec_.phi_grid == PhiGridKind::kGap ? "gap" : "uniform", spec_.n_phi, spec_.n_x,
-          k.eccentricity.x(), k.eccentricity.y(), geometry_.eccentricity_ratio(k),
-          k.eccentricity_rate.x(), k.eccentricity_rate.y(), k.omega_inner, k.omega_outer));
+          why, solver_name(ReynoldsSolverKind::kKlu), ws.stats.fell_back ? " after projected SOR failed" : "",
+          cavitation_name(spec_.cavitation), spec_.phi_grid == PhiGridKind::kGap ? "gap" : "uniform",
+          spec_.n_phi, spec_.n_x, geometry_.nominal_clearance(), k.eccentricity.x(), k.eccentricity.y(),
+          geometry_.eccentricity_ratio(k), k.eccentricity_rate.x(), k.eccentricity_rate.y(), k.omega_inner,
+          k.omega_outer));
+    };
+    int its = -1;
+    try {
+      its = ws.klu->solve(ws.stencil, law, p_ref, options_.tolerance, options_.max_iterations, warm, ws.p);
+    } catch (const std::runtime_error& e) {
+      std::string why = e.what();  // "reynolds film: KLU factorization failed (...)"
+      if (why.starts_with("reynolds film: ")) why.erase(0, 15);
+      throw failure(why);
     }
+    ws.stats.iterations = its;
+    if (its < 0 || !ws.p.allFinite()) throw failure("did not converge");
     ws.warm = true;
     ws.history.add(u, ws.p);
   }

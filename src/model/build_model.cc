@@ -2,7 +2,12 @@
 // weight in the static load) and the bearings placed on their global DOFs.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/input_error.h"
 
 #include "model/model.h"
 
@@ -14,6 +19,22 @@ SparseMatrix extended(const SparseMatrix& m, int n_total) {
   SparseMatrix e = m;
   e.conservativeResize(n_total, n_total);
   return e;
+}
+
+// Masses whose weight overflows (a mass of 1e308 kg under gravity) give a load of inf, and
+// the equilibrium would fail far from the cause; name the node instead.
+void check_finite_loads(const Model& model) {
+  std::vector<std::string> problems;
+  for (const RotorNode& node : model.rotor.nodes) {
+    const int d = node.first_dof;
+    const double m = model.mass.coeff(d, d);
+    const double w_y = model.static_load(d), w_z = model.static_load(d + 1);
+    if (!std::isfinite(m) || !std::isfinite(w_y) || !std::isfinite(w_z))
+      problems.push_back(fmt::format(
+          "{}: rotor node '{}': mass = {} kg, weight = ({}, {}) N; expected a mass whose weight "
+          "under rotor.gravity is finite", model.spec.file, node.label, m, w_y, w_z));
+  }
+  if (!problems.empty()) throw InputError(problems);
 }
 
 }  // namespace
@@ -64,6 +85,7 @@ Model build_model(const CaseSpec& spec) {
     model.ring_inertia(p.ring) = p.bearing->ring_polar_inertia();
   }
   model.mass.makeCompressed();
+  check_finite_loads(model);
   return model;
 }
 
