@@ -24,6 +24,9 @@ RunupExecution execute_runup(const CommandContext& context, const Model& model) 
   options.quiet = true;  // the context draws the progress line
   install_stop_handlers();  // Ctrl-C ends the run cleanly; other commands just stop
   options.stop = &stop_requested();
+  // Stopped during the start (reading, equilibrium): no settling phase from rest, which
+  // polls no flag; the run ends at its first sample and writes what it has.
+  if (stop_requested().load()) options.settle_time = 0.0;
   const auto start = std::chrono::steady_clock::now();
   options.progress = [&context, start](const RunupProgress& p) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

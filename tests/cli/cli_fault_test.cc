@@ -99,32 +99,28 @@ TEST(CliFault, UnwritableOutDirectoryIsRefused) {
   fs::remove_all(dir);
 }
 
+// Runs `whirl COMMAND --out D` with D/file a directory: exit 2 naming it, and no summary
+// (COMMAND.json) written, i.e. refused before the computation.
+void expect_artifact_directory_refused(const std::string& command, const std::string& args,
+                                       const std::string& file) {
+  const fs::path out = fresh_dir(command + "_" + file);
+  fs::create_directories(out / file);
+  expect_refused(run_whirl(command + " " + args + " --out " + out.string()),
+                 {"--out = '" + out.string() + "'", (out / file).string() + " is a directory"});
+  EXPECT_FALSE(fs::exists(out / (command + ".json")));
+  fs::remove_all(out);
+}
+
 // F6: a directory where campbell.csv goes was silently skipped (exit 0).
 TEST(CliFault, ArtifactThatIsADirectoryIsRefused) {
-  const fs::path out = fresh_dir("csv_dir");
-  fs::create_directories(out / "campbell.csv");
-  expect_refused(run_whirl("campbell " + jeffcott() + " --out " + out.string()),
-                 {"--out", (out / "campbell.csv").string() + " is a directory"});
-  EXPECT_FALSE(fs::exists(out / "campbell.json"));
-  fs::remove_all(out);
+  expect_artifact_directory_refused("campbell", jeffcott(), "campbell.csv");
 }
 
 // F3: runup.csv and screen_designs.jsonl that cannot be written: refused before the run.
-TEST(CliFault, UnwritableRunupSeriesIsRefusedBeforeTheRun) {
-  const fs::path out = fresh_dir("runup_csv");
-  fs::create_directories(out / "runup.csv");
-  expect_refused(run_whirl("runup " + laval() + " --out " + out.string()),
-                 {(out / "runup.csv").string() + " is a directory"});
-  EXPECT_FALSE(fs::exists(out / "runup.json"));
-  fs::remove_all(out);
-}
-
-TEST(CliFault, UnwritableScreenJournalIsRefused) {
-  const fs::path out = fresh_dir("journal");
-  fs::create_directories(out / "screen_designs.jsonl");
-  expect_refused(run_whirl("screen " + jeffcott() + " --sweep rotor.nodes.0.mass=5,10 --out " + out.string()),
-                 {(out / "screen_designs.jsonl").string() + " is a directory"});
-  fs::remove_all(out);
+TEST(CliFault, UnwritableRunupSeriesAndScreenJournalAreRefused) {
+  expect_artifact_directory_refused("runup", laval(), "runup.csv");
+  expect_artifact_directory_refused("screen", jeffcott() + " --sweep rotor.nodes.0.mass=5,10",
+                                    "screen_designs.jsonl");
 }
 
 // F5: a count that cannot fit.
