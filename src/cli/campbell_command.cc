@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "campbell_output.h"
-#include "command_context.h"
 #include "case_requirements.h"
+#include "command_context.h"
 #include "commands.h"
 #include "list_option.h"
 
@@ -41,7 +41,7 @@ void add_campbell_command(CLI::App& app, CommandAction& action) {
   auto* command = app.add_subcommand("campbell", "Campbell diagram, damping map and onset speed");
   auto o = std::make_shared<CampbellCommandOptions>();
   add_common_options(*command, o->common);
-  command->add_option("--speeds", o->speeds, "speeds in Hz, FROM:TO:COUNT or a,b,c (default: [campbell].speeds)");
+  command->add_option("--speeds", o->speeds, "speeds in Hz (> 0, increasing), FROM:TO:COUNT or a,b,c (default: [campbell].speeds)");
   command->callback([&action, o] { action = [o] { return run_campbell_command(*o); }; });
 }
 

@@ -60,7 +60,7 @@ void add_modes_command(CLI::App& app, CommandAction& action) {
   auto* command = app.add_subcommand("modes", "eigenvalues of the linearized system at one speed");
   auto o = std::make_shared<ModesOptions>();
   add_common_options(*command, o->common);
-  command->add_option("--speed", o->speed_hz, "running speed, Hz")->required()->check(CLI::Range(0.0, 1e9));
+  command->add_option("--speed", o->speed_hz, "running speed, Hz (> 0)")->required()->check(CLI::Range(0.0, 1e9));
   command->callback([&action, o] { action = [o] { return run_modes(*o); }; });
 }
 

@@ -2,8 +2,8 @@
 // onsets, orbits and histories.
 #include <fmt/format.h>
 
-#include "command_context.h"
 #include "case_requirements.h"
+#include "command_context.h"
 #include "commands.h"
 #include "list_option.h"
 #include "runup_execution.h"

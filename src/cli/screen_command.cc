@@ -6,12 +6,13 @@
 #include <chrono>
 #include <optional>
 
+#include "case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "screen_designs.h"
 #include "screen_evaluation.h"
-#include "screen_output.h"
 #include "screen_lock.h"
+#include "screen_output.h"
 #include "screen_runner.h"
 #include "stop_signal.h"
 #include "verify_analysis.h"
@@ -76,6 +77,7 @@ int run_screen(const ScreenOptions& o) {
   install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
   // Every rank reads the case and builds the same grid; bad input ends them all alike.
   const CaseSpec base = CommandContext(o.common).read_case();
+  require_case_parts(base, "screen", {.runup = o.verify_top > 0, .campbell_speeds = true});
   const ScreenGrid grid(base, o.grid);
   const auto task = [&](std::size_t d) {
     return evaluate_design(o.common.case_file, design_sets(o.common, grid.overrides(d)));

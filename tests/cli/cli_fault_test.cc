@@ -169,6 +169,7 @@ TEST(CliFault, CampbellWithoutSpeedsNamesTheKey) {
   const std::string text = std::regex_replace(read_file(jeffcott()), std::regex("speeds = \\{[^}]*\\}\n"), "");
   const std::string path = write_case("no_speeds", text);
   expect_refused(run_whirl("campbell " + path), {path, "[campbell].speeds", "--speeds"});
+  expect_refused(run_whirl("screen " + path + " --sweep rotor.nodes.0.mass=5,10"), {path, "[campbell].speeds"});
   fs::remove(path);
 }
 
