@@ -193,13 +193,14 @@ TEST(CliFault, UnknownCommandAndOptionAreNamed) {
   EXPECT_EQ(run_whirl("--version").exit_code, 0);
 }
 
-// F14: SIGTERM during the start (the turbocharger's start equilibrium) ends the run like a
-// later one: exit 130 and the summary written.
+// F14: SIGTERM during the start (the 6-lobe turbocharger's start equilibrium, which ends
+// after about 0.2 s in a Release build) ends the run like a later one: exit 130 and the
+// summary written.
 TEST(CliFault, EarlySigtermKeepsWhatExists) {
   const fs::path out = fresh_dir("sigterm");
   const fs::path rc = fresh_dir("sigterm_rc");
   const std::string script = std::string(WHIRL_EXE) + " runup " + turbocharger() + " --quiet --out " + out.string() +
-                             " & p=$!; sleep 0.05; kill -TERM $p; wait $p; echo $? > " + rc.string();
+                             " & p=$!; sleep 0.1; kill -TERM $p; wait $p; echo $? > " + rc.string();
   ASSERT_EQ(std::system(("bash -c '" + script + "' >/dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(read_file(rc), "130\n");
   ASSERT_TRUE(fs::exists(out / "runup.json"));
