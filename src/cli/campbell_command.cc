@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include "campbell_output.h"
+#include "case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
+#include "list_option.h"
 
 namespace whirl::cli {
 namespace {
@@ -17,6 +19,8 @@ struct CampbellCommandOptions {
 int run_campbell_command(const CampbellCommandOptions& o) {
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
+  if (o.speeds.empty()) require_case_parts(spec, "campbell", {.campbell_speeds = true});
+  else parse_speed_list("--speeds", o.speeds);  // refused before the model is built
   const Model model = build_model(spec);
   const CampbellResult result = sweep_campbell(context, model, o.speeds);
   nlohmann::json summary = campbell_json(result);
@@ -37,7 +41,7 @@ void add_campbell_command(CLI::App& app, CommandAction& action) {
   auto* command = app.add_subcommand("campbell", "Campbell diagram, damping map and onset speed");
   auto o = std::make_shared<CampbellCommandOptions>();
   add_common_options(*command, o->common);
-  command->add_option("--speeds", o->speeds, "speeds in Hz, FROM:TO:COUNT or a,b,c (default: [campbell].speeds)");
+  command->add_option("--speeds", o->speeds, "speeds in Hz (> 0, increasing), FROM:TO:COUNT or a,b,c (default: [campbell].speeds)");
   command->callback([&action, o] { action = [o] { return run_campbell_command(*o); }; });
 }
 

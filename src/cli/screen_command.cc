@@ -6,11 +6,13 @@
 #include <chrono>
 #include <optional>
 
+#include "case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "screen_designs.h"
 #include "screen_evaluation.h"
 #include "screen_json.h"
+#include "screen_lock.h"
 #include "screen_output.h"
 #include "screen_runner.h"
 #include "stop_signal.h"
@@ -47,6 +49,7 @@ nlohmann::json verify_best(const CommandContext& context, const ScreenTable& tab
     CommonOptions options = context.options();
     options.sets = d.overrides;
     options.json = false;
+    options.command = "verify";  // the files --out must take (output_check.h)
     options.out_dir = context.has_out() ? (context.out() / "verify_top" / fmt::format("design_{}", index)).string() : "";
     const CommandContext design_context(options);
     nlohmann::json entry = {{"index", index}, {"rank", r + 1}, {"values", values}};
@@ -143,8 +146,10 @@ nlohmann::json screen_summary(const std::string& case_name, const ScreenTable& t
 
 int run_screen(const ScreenOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
   // Every rank reads the case and builds the same grid; bad input ends them all alike.
   const CaseSpec base = CommandContext(o.common).read_case();
+  require_case_parts(base, "screen", {.runup = o.verify_top > 0, .campbell_speeds = true});
   const ScreenGrid grid(base, o.grid);
   const auto task = [&](std::size_t d) {
     return evaluate_design(o.common.case_file, design_sets(o.common, grid.overrides(d)));
@@ -155,7 +160,12 @@ int run_screen(const ScreenOptions& o) {
     return kSuccess;
   }
   const CommandContext context(o.common);
-  install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
+  ScreenLock lock;
+  if (context.has_out() && !lock.acquire(context.out(), [&](const std::string& s) { context.say(s); })) {
+    processes.run({}, 1, task, {});  // release the other ranks
+    context.say("whirl screen: interrupted while waiting for the other screen; nothing computed");
+    return 130;
+  }
 
   // Resume: the designs of an earlier run with the same overrides are not computed again.
   std::vector<std::optional<ScreenDesign>> finished(grid.size());

@@ -28,7 +28,10 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string csv_number(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
+// Empty for no value and for a non-finite number (which JSON would write as null).
+std::string csv_number(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? fmt::format("{}", *v) : "";
+}
 
 bool is_ok(const ScreenDesign& d) { return d.result.status == DesignStatus::kOk; }
 
