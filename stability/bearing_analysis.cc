@@ -1,5 +1,5 @@
-// Single-film static equilibrium (damped Newton with continuation over speeds) and
-// finite-difference stiffness and damping coefficients.
+// Single-film static equilibrium (damped Newton in a trust region, continuation over speeds
+// and in the load, acceptance at the film's accuracy) and finite-difference coefficients.
 #include "stability/bearing_analysis.h"
 
 #include <fmt/format.h>
@@ -11,6 +11,8 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace whirl {
 
@@ -20,10 +22,10 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 struct Problem {
   const FilmModel& film;
-  FilmWorkspace& ws;
+  FilmWorkspace* ws;
   double clearance;
   double omega;        // journal speed, rad/s
-  double load;         // N
+  double load;         // N, at this level of the load continuation
   Eigen::Vector2d direction;  // unit
 };
 
@@ -37,67 +39,179 @@ FilmKinematics static_state(const Problem& p, const Eigen::Vector2d& x) {
 struct Residual {
   Eigen::Vector2d r;     // (F_film(x c) + W d) / W
   double min_thickness;  // m
+  double max_pressure;   // Pa, absolute
 };
 
 // Dimensionless residual at x = e / c; nullopt where the film closes.
 std::optional<Residual> residual(const Problem& p, const Eigen::Vector2d& x) {
   try {
-    const FilmLoads loads = p.film.compute(static_state(p, x), p.ws);
-    return Residual{loads.force_on_inner / p.load + p.direction, loads.min_thickness};
+    const FilmLoads loads = p.film.compute(static_state(p, x), *p.ws);
+    return Residual{loads.force_on_inner / p.load + p.direction, loads.min_thickness,
+                    loads.max_pressure};
   } catch (const FilmClosedError&) {
     return std::nullopt;
   }
 }
 
+// The force residual, relative to the load, that the film cannot resolve at x: the larger
+// of the force of its solve tolerance applied at every node (tol max|p - p_amb| over the
+// whole film area) and twice the gap between the warm-started solve and a solve from a
+// fresh workspace, where a cavitating film's free boundary may settle a cell apart
+// (docs/numerics.md, "equilibrium acceptance").
+double film_accuracy(const Problem& p, const Eigen::Vector2d& x, const Residual& warm) {
+  const FilmSpec& s = p.film.spec();
+  const double area = kTwoPi * s.radius * s.length;
+  double accuracy = p.film.solve_tolerance() *
+                    std::abs(warm.max_pressure - s.ambient_pressure) * area / p.load;
+  const std::unique_ptr<FilmWorkspace> fresh = p.film.make_workspace();
+  Problem cold = p;
+  cold.ws = fresh.get();
+  if (const std::optional<Residual> rc = residual(cold, x))
+    accuracy = std::max(accuracy, 2.0 * (rc->r - warm.r).norm());
+  return accuracy;
+}
+
+// A residual within the film's accuracy is accepted only below this (relative to the load):
+// a film that cannot resolve its force better is reported, not trusted.
+constexpr double kAccuracyLimit = 1e-6;
+// Newton steps are capped at this length in x = e / c (a trust region: the force is far
+// from linear over a larger move, and the line search then starts from a sensible step).
+constexpr double kMaxStep = 0.25;
+
 struct NewtonOutcome {
   bool converged = false;
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
   double residual_norm = std::numeric_limits<double>::infinity();
+  double accuracy = 0.0;       // film_accuracy() at x; 0 where it was not needed
   double min_thickness = 0.0;  // m, at x
   int iterations = 0;
+  std::string reason;  // why it did not converge
 };
 
-// Newton on r(x) = 0 with the Jacobian by central differences (r' = -K c / W) and a
-// backtracking line search on |r| (the damped fallback when a full step does not reduce it);
-// a trial point where the film closes is treated as a failed step, so iterates stay inside
-// the (possibly lobed) clearance.
-NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, double load_scale,
-                     const BearingAnalysisOptions& o) {
+// Newton on r(x) = 0 with the Jacobian by central differences (r' = -K c / W), the step
+// capped at kMaxStep and a backtracking line search on |r|; a trial point where the film
+// closes is a failed step, so iterates stay inside the (possibly lobed) clearance.
+// Converged at |r| <= tolerance, or at |r| <= the film's accuracy (at most kAccuracyLimit)
+// once Newton no longer halves |r| per step (the film's noise, not Newton, decides there).
+NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisOptions& o) {
   NewtonOutcome out;
-  Problem scaled = p;
-  scaled.load = p.load * load_scale;
-  std::optional<Residual> r = residual(scaled, x);
   out.x = x;
-  if (!r) return out;
-  for (int it = 0; it < o.max_iterations; ++it) {
-    out.iterations = it + 1;
-    if (r->r.norm() <= o.tolerance) break;
-    const FilmCoefficients fc =
-        film_coefficients(p.film, p.ws, static_state(p, x), o.step_fraction);
-    const Eigen::Matrix2d jacobian = -fc.stiffness * p.clearance / scaled.load;
-    const Eigen::FullPivLU<Eigen::Matrix2d> lu(jacobian);
-    if (!lu.isInvertible()) break;
-    const Eigen::Vector2d dx = -lu.solve(r->r);
-    double lambda = 1.0;
+  std::optional<Residual> r = residual(p, x);
+  if (!r) {
+    out.reason = "the film closes at the starting point";
+    return out;
+  }
+  double previous = std::numeric_limits<double>::infinity();
+  const auto at_accuracy = [&](double norm) {
+    if (norm > kAccuracyLimit) return false;
+    out.accuracy = film_accuracy(p, x, *r);
+    return norm <= out.accuracy;
+  };
+  for (int it = 0;; ++it) {
+    const double norm = r->r.norm();
+    out.x = x;
+    out.residual_norm = norm;
+    out.min_thickness = r->min_thickness;
+    out.iterations = it;
+    out.converged = norm <= o.tolerance || (norm > 0.5 * previous && at_accuracy(norm));
+    if (out.converged) return out;
+    if (it == o.max_iterations) {
+      out.reason = fmt::format("Newton did not converge in {} iterations", o.max_iterations);
+      return out;
+    }
+    previous = norm;
+    const FilmCoefficients fc = film_coefficients(p.film, *p.ws, static_state(p, x), o.step_fraction);
+    const Eigen::FullPivLU<Eigen::Matrix2d> lu(-fc.stiffness * p.clearance / p.load);
+    if (!lu.isInvertible()) {
+      out.reason = "the film's stiffness matrix is singular";
+      return out;
+    }
+    Eigen::Vector2d dx = -lu.solve(r->r);
+    if (dx.norm() > kMaxStep) dx *= kMaxStep / dx.norm();
     bool accepted = false;
-    while (lambda > 1e-6) {
+    for (double lambda = 1.0; lambda > 1e-6 && !accepted; lambda *= 0.5) {
       const Eigen::Vector2d trial = x + lambda * dx;
-      const std::optional<Residual> rt = residual(scaled, trial);
-      if (rt && rt->r.norm() < (1.0 - 1e-4 * lambda) * r->r.norm()) {
+      const std::optional<Residual> rt = residual(p, trial);
+      if (rt && rt->r.norm() < (1.0 - 1e-4 * lambda) * norm) {
         x = trial;
         r = rt;
         accepted = true;
-        break;
       }
-      lambda *= 0.5;
     }
-    if (!accepted) break;
+    if (!accepted) {
+      out.iterations = it + 1;
+      out.converged = at_accuracy(norm);
+      if (!out.converged)
+        out.reason = fmt::format(
+            "no damped Newton step reduces the force residual {:.3g} of the load, above the "
+            "film's accuracy {:.3g} there",
+            norm, out.accuracy > 0.0 ? out.accuracy : film_accuracy(p, x, *r));
+      return out;
+    }
   }
-  out.x = x;
-  out.residual_norm = r->r.norm();
-  out.min_thickness = r->min_thickness;
-  out.converged = out.residual_norm <= o.tolerance;
-  return out;
+}
+
+// Continuation in the load from x at W / 16: each level starts from the last converged
+// one; a level that fails is retried closer to it (the growth factor square-rooted), at
+// most kMaxCuts times. Returns the outcome at the full load, or the failure of the last
+// level tried (its reason naming that level).
+NewtonOutcome load_continuation(const Problem& p, Eigen::Vector2d x,
+                                const BearingAnalysisOptions& o, int& iterations) {
+  constexpr int kMaxCuts = 8;
+  double reached = 0.0, scale = 1.0 / 16.0, growth = 2.0;
+  for (int cuts = 0;;) {
+    Problem level = p;
+    level.load = p.load * scale;
+    NewtonOutcome out = newton(level, x, o);
+    iterations += out.iterations;
+    if (out.converged) {
+      if (scale == 1.0) return out;
+      x = out.x;
+      reached = scale;
+      scale = std::min(1.0, scale * growth);
+      continue;
+    }
+    if (++cuts > kMaxCuts) {
+      out.reason = fmt::format("load continuation stalled at {:.4g} of the load ({})", scale,
+                               out.reason);
+      return out;
+    }
+    if (reached == 0.0) {
+      scale *= 0.5;
+    } else {
+      growth = std::sqrt(growth);
+      scale = std::min(1.0, reached * growth);
+    }
+  }
+}
+
+// The equilibrium at the full load: from `last` (continuation in speed), from the default
+// start, then by the load continuation. When all fail, the outcome returned is the best
+// iterate AT the full load (the continuation's last level resumed at the full load when
+// that is better), with the reason of the attempt that got closest.
+NewtonOutcome solve_point(const Problem& p, const std::optional<Eigen::Vector2d>& last,
+                          const Eigen::Vector2d& default_start, const BearingAnalysisOptions& o,
+                          int& iterations) {
+  NewtonOutcome best;
+  const auto keep = [&](NewtonOutcome out) {
+    if (out.converged || out.residual_norm < best.residual_norm) best = std::move(out);
+    return best.converged;
+  };
+  const auto attempt = [&](const Eigen::Vector2d& start) {
+    NewtonOutcome out = newton(p, start, o);
+    iterations += out.iterations;
+    return keep(std::move(out));
+  };
+  if (last && attempt(*last)) return best;
+  if (attempt(default_start)) return best;
+  NewtonOutcome ramp = load_continuation(p, default_start, o, iterations);
+  if (ramp.converged) return ramp;
+  const std::string ramp_reason = ramp.reason;
+  NewtonOutcome resumed = newton(p, ramp.x, o);  // the ramp's last iterate, at the full load
+  iterations += resumed.iterations;
+  resumed.reason = fmt::format("{}; resumed at the full load: {}", ramp_reason, resumed.reason);
+  keep(std::move(resumed));
+  return best;
 }
 
 double attitude_angle_deg(const Eigen::Vector2d& direction, const Eigen::Vector2d& e) {
@@ -187,28 +301,11 @@ BearingAnalysisResult analyze_bearing(const FilmModel& film,
     BearingPoint point;
     point.speed_hz = speed_hz;
     point.load_n = options.load;
-    Problem problem{film, *ws, spec.clearance, kTwoPi * speed_hz, options.load, direction};
-
-    // Continuation from the last converged speed; then the default start; then a load ramp
-    // from W/16 from the default start, each stage starting from the previous one.
-    NewtonOutcome outcome;
-    if (last) {
-      outcome = newton(problem, *last, 1.0, options);
-      point.iterations += outcome.iterations;
-    }
-    if (!outcome.converged) {
-      outcome = newton(problem, default_start, 1.0, options);
-      point.iterations += outcome.iterations;
-    }
-    if (!outcome.converged) {
-      Eigen::Vector2d x = default_start;
-      for (double scale : {1.0 / 16.0, 1.0 / 8.0, 1.0 / 4.0, 1.0 / 2.0, 1.0}) {
-        outcome = newton(problem, x, scale, options);
-        point.iterations += outcome.iterations;
-        if (!outcome.converged) break;
-        x = outcome.x;
-      }
-    }
+    const Problem problem{film, ws.get(), spec.clearance, kTwoPi * speed_hz, options.load,
+                          direction};
+    const NewtonOutcome outcome =
+        solve_point(problem, last, default_start, options, point.iterations);
+    point.force_residual = outcome.residual_norm;
 
     // Near-contact test on the thinnest film: eps >= max_eccentricity_ratio when circular.
     const double eps = outcome.x.norm();
@@ -218,12 +315,13 @@ BearingAnalysisResult analyze_bearing(const FilmModel& film,
       point.status =
           at_wall ? BearingPointStatus::kEccentricityLimit : BearingPointStatus::kNotConverged;
       point.message = fmt::format(
-          "speed {:g} Hz, load {:g} N: no static equilibrium found ({}; last eccentricity "
-          "ratio {:.6f}, minimum film {:.3g} m, force residual {:.3g} of the load)",
-          speed_hz, options.load,
-          at_wall ? "the journal runs to the wall: load too high for this speed"
-                  : "Newton and its damped fallbacks did not converge",
-          eps, outcome.min_thickness, outcome.residual_norm);
+          "speed {:g} Hz, load {:g} N: no static equilibrium found ({}{}); best iterate at "
+          "{:g} N: eccentricity ratio {:.6f}, attitude angle {:.3f} deg, minimum film {:.3g} "
+          "m, force residual {:.3g} of the load",
+          speed_hz, options.load, outcome.reason,
+          at_wall ? "; the journal runs to the wall: load too high for this speed" : "",
+          options.load, eps, attitude_angle_deg(direction, outcome.x), outcome.min_thickness,
+          outcome.residual_norm);
       result.points.push_back(point);
       continue;
     }

@@ -16,7 +16,10 @@ struct BearingAnalysisOptions {
   std::vector<double> speeds_hz;             // journal speeds, > 0, solved in this order
   double load = 0.0;                         // N, > 0: the external load on the journal
   Eigen::Vector2d load_direction{0.0, -1.0};  // (y, z) direction of that load (gravity)
-  double tolerance = 1e-10;  // force residual |F_film + W| / W at convergence
+  // Force residual |F_film + W| / W accepted outright. A larger one is accepted when it is
+  // within the film's own accuracy there (its solve tolerance, the spread of its free
+  // boundary; at most 1e-6) and Newton no longer gains on it (bearing_analysis.cc).
+  double tolerance = 1e-10;
   int max_iterations = 50;   // Newton iterations per attempt
   // An equilibrium whose thinnest film is <= (1 - this) c_nom is a failure (for a circular
   // film: eps >= this); lobed films may run at |e| > c_nom where their clearance is larger.
@@ -30,15 +33,18 @@ struct BearingAnalysisOptions {
 enum class BearingPointStatus {
   kConverged,
   kEccentricityLimit,  // the equilibrium (or the last iterate) is at the contact limit
-  kNotConverged,       // Newton and its damped/continuation fallbacks failed
+  kNotConverged,       // Newton, the load continuation and their line searches failed
 };
 
 struct BearingPoint {
   double speed_hz = 0.0;
   double load_n = 0.0;
   BearingPointStatus status = BearingPointStatus::kNotConverged;
-  std::string message;  // why it failed (speed, eccentricity, residual); empty if converged
+  // Why it failed: the reason, and the best iterate at the requested load (eccentricity,
+  // attitude, residual); empty if converged.
+  std::string message;
   int iterations = 0;   // Newton iterations, all attempts
+  double force_residual = 0.0;  // |F_film + W| / W at the point reported (or the best iterate)
   // The fields below are those of the converged equilibrium (status == kConverged).
   Eigen::Vector2d eccentricity = Eigen::Vector2d::Zero();  // journal - bore centre, m
   double eccentricity_ratio = 0.0;

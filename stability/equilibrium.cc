@@ -1,4 +1,5 @@
-// solve_equilibrium(): damped Newton with a load-continuation fallback (equilibrium.h).
+// solve_equilibrium(): damped Newton with an adaptive load-continuation fallback
+// (equilibrium.h).
 #include "stability/equilibrium.h"
 
 #include <fmt/format.h>
@@ -183,7 +184,34 @@ NewtonOutcome newton(const StaticProblem& p, const ModelState& base, double scal
                                  "(relative force residual {:g}{}{})",
                                  it + 1, force_res, last_error.empty() ? "" : "; ", last_error)};
   }
-  return {false, fmt::format("Newton did not converge in {} iterations", o.max_iterations)};
+  double force_res = 0.0;
+  if (nf > 0) force_res = r.head(nf).cwiseAbs().maxCoeff() / f_ref;
+  return {false, fmt::format("Newton did not converge in {} iterations (relative force "
+                             "residual {:g})", o.max_iterations, force_res)};
+}
+
+// Continuation in the static load from x (updated to the last level that converged): levels
+// 1/n, 2/n, ... (n = load_steps); a level that fails is retried at half the distance from the
+// last converged one, at most kMaxCuts times. Returns the load scale reached (1: converged).
+double load_continuation(const StaticProblem& p, const ModelState& base, double f_static,
+                         const EquilibriumOptions& o, Eigen::VectorXd& x,
+                         EquilibriumResult& result, std::string& failure) {
+  constexpr int kMaxCuts = 6;
+  double reached = 0.0, step = 1.0 / o.load_steps;
+  for (int cuts = 0; reached < 1.0;) {
+    const double scale = std::min(1.0, reached + step);
+    Eigen::VectorXd trial = x;
+    const NewtonOutcome out = newton(p, base, scale, f_static, o, trial, result);
+    if (out.converged) {
+      x = trial;
+      reached = scale;
+      continue;
+    }
+    failure = fmt::format("at {:.4g} of the load: {}", scale, out.message);
+    if (++cuts > kMaxCuts) break;
+    step *= 0.5;
+  }
+  return reached;
 }
 
 }  // namespace
@@ -213,22 +241,31 @@ EquilibriumResult solve_equilibrium(const Model& model, double shaft_speed,
   const double f_ref = model.static_load.size() > 0 ? model.static_load.cwiseAbs().maxCoeff() : 0.0;
 
   EquilibriumResult result;
-  auto attempt = [&](double scale, Eigen::VectorXd& x) {
-    return newton(p, base, scale, f_ref, options, x, result);
-  };
   Eigen::VectorXd x = x0;
-  NewtonOutcome out = attempt(1.0, x);
+  NewtonOutcome out = newton(p, base, 1.0, f_ref, options, x, result);
   if (!out.converged) {
-    // Continuation in the static load from the starting point.
-    x = x0;
-    for (int k = 1; k <= options.load_steps; ++k) {
-      const double scale = static_cast<double>(k) / options.load_steps;
-      out = attempt(scale, x);
-      if (!out.converged) {
-        result.message = fmt::format("equilibrium at {:g} Hz: {} (load continuation, level {}/{})",
-                                     p.speed_hz(), out.message, k, options.load_steps);
-        break;
+    // Continuation in the static load from the starting point; where it stalls, Newton
+    // resumes at the full load from the last level reached, and the message reports that
+    // iterate (the one returned), at the load asked for.
+    const std::string direct = out.message;
+    Eigen::VectorXd xc = x0;
+    std::string stalled;
+    const double reached = load_continuation(p, base, f_ref, options, xc, result, stalled);
+    if (reached == 1.0) {
+      out = {true, ""};
+      x = xc;
+    } else {
+      std::string resumed;
+      if (reached > 0.0) {
+        x = xc;
+        out = newton(p, base, 1.0, f_ref, options, x, result);
+        resumed = fmt::format("; Newton from there at the full load: {}", out.message);
       }
+      if (!out.converged)
+        result.message = fmt::format(
+            "equilibrium at {:g} Hz under the full static load: not found; from the start: {}; "
+            "the load continuation reached {:.4g} of the load (failed {}){}",
+            p.speed_hz(), direct, reached, stalled, resumed);
     }
   }
   result.converged = out.converged;

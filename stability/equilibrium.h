@@ -2,8 +2,9 @@
 //   F_b(q, 0, w, theta, Omega) + F_g - K q = 0   (rotor and ring positions, supports held),
 //   T_k(q, w) = 0                                 (torque balance of every floating ring),
 // with the Jacobian from Bearing::coefficients(); steps are damped (halved until the
-// residual decreases and no film closes), and a continuation in the static load is the
-// fallback when Newton from the initial guess fails.
+// residual decreases and no film closes), and a continuation in the static load (levels
+// halved where one fails) is the fallback when Newton from the initial guess fails; the
+// message of a failure names the full load's last iterate and residual, and why.
 #pragma once
 
 #include <string>
@@ -19,7 +20,7 @@ struct EquilibriumOptions {
   double stagnation_tolerance = 1e-6;
   int max_iterations = 60;   // Newton iterations per load level
   int max_halvings = 30;     // step halvings per iteration
-  int load_steps = 10;       // load levels of the continuation fallback
+  int load_steps = 10;       // load levels of the continuation fallback (before halving)
   double ring_speed_guess = 0.3;  // initial ring speed / shaft speed
 };
 

@@ -56,6 +56,10 @@ class FilmModel {
   virtual FilmLoads compute(const FilmKinematics& k, FilmWorkspace& ws) const = 0;
   virtual std::unique_ptr<FilmWorkspace> make_workspace() const = 0;
   virtual const FilmSpec& spec() const = 0;
+  // Accuracy of the film's own pressure solve, relative to max|p - p_ambient| (the Reynolds
+  // film's stopping rule, reynolds_film.h), for callers' acceptance tests; 0 for the
+  // closed-form films, exact to rounding.
+  virtual double solve_tolerance() const { return 0.0; }
 };
 
 std::unique_ptr<FilmModel> make_film_model(const FilmSpec& spec);

@@ -97,6 +97,7 @@ class ReynoldsFilm final : public FilmModel {
     return std::make_unique<ReynoldsWorkspace>(grid_, options_.relaxation);
   }
   const FilmSpec& spec() const override { return spec_; }
+  double solve_tolerance() const override { return options_.tolerance; }
 
  private:
   void check_finite(const FilmKinematics& k) const {

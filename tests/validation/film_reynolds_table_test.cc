@@ -1,28 +1,7 @@
 // Reynolds film against the published finite-bearing table of Raimondi & Boyd (1958),
-// "A solution for the finite journal bearing and its application to analysis and design",
-// ASLE Trans. 1, full (360 deg) bearing, Swift-Stieber (Reynolds) cavitation condition:
-// Sommerfeld number S = (R/c)^2 eta N / P (N in rev/s, P = W / (L D)) and attitude angle
-// (between the load line and the line of centres) over the eccentricity ratio.
-//
-// Where the values were found: the L/D = 1 Sommerfeld numbers as reproduced in
-// https://ww2.mathworks.cn/matlabcentral/answers/707318-design-of-journal-bearing
-// (S_1 = [0.0188 0.0446 0.121 0.264 0.631 1.33] for h0/c = [0.1 0.2 0.4 0.6 0.8 0.9]).
-// The L/D = 1 attitude angles and the L/D = 1/2 Sommerfeld numbers are those of the same
-// R&B table as printed in Shigley's Mechanical Engineering Design (Budynas & Nisbett),
-// Ch. 12; they could not be re-checked online here (the L/D = 1/2 Sommerfeld numbers agree
-// with this solver within 1.2 %, which corroborates them).
-//
-// Attitude angle: at eps >= 0.6 the Swift-Stieber solution matches R&B within 1.5 deg; at
-// eps = 0.4 and 0.2 it is 2.0 and 3.6 deg above R&B's values although the grid is
-// converged (0.01 deg from 96 x 32 to 192 x 64) and S still agrees within 1.3 %. Those two
-// points are printed, not asserted. The offset is the film-start condition, not grid
-// error: with a p = 0 strip (a 1.9 deg supply zone at ambient pressure) along the line of
-// maximum film thickness, i.e. a film that starts there with p = 0, the 192 x 64 solution
-// gives 73.5, 62.6 and 50.5 deg at eps = 0.2, 0.4, 0.6 (R&B 74.0, 63.1, 50.6; free film
-// 77.8, 65.4, 51.9), the same strip on the opposite side changes the free film by only
-// +0.4 deg. We read this as R&B starting the full film at h_max (a 360 deg bearing with its
-// leading edge there), which we could not confirm in their text; the free complementarity
-// film lets positive pressure run across h_max, which matters only at small eps.
+// ASLE Trans. 1 (values, sources and the film-start caveat in raimondi_boyd_table.h): the
+// film evaluated at R&B's eccentricity ratios must give their Sommerfeld number and, at
+// eps >= 0.6, their attitude angle (at eps 0.2 and 0.4 printed, not asserted).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,6 +10,7 @@
 
 #include "film/reynolds_film.h"
 #include "validation/film_reynolds_support.h"
+#include "validation/raimondi_boyd_table.h"
 
 namespace whirl {
 namespace {
@@ -40,9 +20,7 @@ using testing::plain_film;
 using testing::radial_tangential;
 constexpr double kPi = std::numbers::pi;
 
-struct Row {
-  double eps, sommerfeld, attitude_deg;  // attitude_deg < 0: not asserted (see above)
-};
+using Row = testing::RaimondiBoydRow;
 
 struct Result {
   double sommerfeld, attitude_deg;
@@ -89,12 +67,11 @@ void check_table(double ld, const std::vector<Row>& table) {
 }
 
 TEST(FilmReynoldsTable, RaimondiBoydLengthEqualsDiameter) {
-  check_table(1.0, {{0.2, 0.631, 74.02}, {0.4, 0.264, 63.10}, {0.6, 0.121, 50.58},
-                    {0.8, 0.0446, 36.24}});
+  check_table(1.0, testing::kRaimondiBoydLengthEqualsDiameter);
 }
 
 TEST(FilmReynoldsTable, RaimondiBoydLengthHalfDiameter) {
-  check_table(0.5, {{0.4, 0.779, -1.0}, {0.6, 0.319, -1.0}, {0.8, 0.0923, -1.0}});
+  check_table(0.5, testing::kRaimondiBoydLengthHalfDiameter);
 }
 
 TEST(FilmReynoldsTable, GridErrorBelowTheTableTolerance) {
