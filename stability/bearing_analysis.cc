@@ -141,11 +141,16 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
     if (!accepted) {
       out.iterations = it + 1;
       out.converged = at_accuracy(norm);
-      if (!out.converged)
-        out.reason = fmt::format(
-            "no damped Newton step reduces the force residual {:.3g} of the load, above the "
-            "film's accuracy {:.3g} there",
-            norm, out.accuracy > 0.0 ? out.accuracy : film_accuracy(p, x, *r));
+      if (out.converged) return out;
+      if (out.accuracy == 0.0) out.accuracy = film_accuracy(p, x, *r);
+      out.reason =
+          norm <= out.accuracy
+              ? fmt::format("the film resolves its force only to {:.3g} of the load here, above "
+                            "the {:g} an equilibrium is accepted at",
+                            out.accuracy, kAccuracyLimit)
+              : fmt::format("no damped Newton step reduces the force residual {:.3g} of the "
+                            "load, above the film's accuracy {:.3g} there",
+                            norm, out.accuracy);
       return out;
     }
   }

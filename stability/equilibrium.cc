@@ -196,7 +196,7 @@ NewtonOutcome newton(const StaticProblem& p, const ModelState& base, double scal
 double load_continuation(const StaticProblem& p, const ModelState& base, double f_static,
                          const EquilibriumOptions& o, Eigen::VectorXd& x,
                          EquilibriumResult& result, std::string& failure) {
-  constexpr int kMaxCuts = 6;
+  constexpr int kMaxCuts = 3;
   double reached = 0.0, step = 1.0 / o.load_steps;
   for (int cuts = 0; reached < 1.0;) {
     const double scale = std::min(1.0, reached + step);

@@ -1,11 +1,13 @@
-// analyze_bearing: option checks, continuation over speeds, lobed films, and failures that
-// are recorded per speed (the closed-form validation is in tests/validation/film_short_*).
+// analyze_bearing: option checks, continuation over speeds, lobed films, acceptance at the
+// Reynolds film's accuracy, and failures that are recorded per speed with the iterate at the
+// requested load (the closed-form validation is in tests/validation/film_short_*).
 #include "stability/bearing_analysis.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "film/reynolds_film.h"
 #include "film/short_film.h"
 
 namespace whirl {
@@ -104,6 +106,68 @@ TEST(BearingAnalysis, OverloadedLobedFilmFailsPerSpeed) {
   ASSERT_NO_THROW(r = analyze_bearing(film, o));
   EXPECT_NE(r.points[0].status, BearingPointStatus::kConverged);
   EXPECT_NE(r.points[0].message.find("speed 10 Hz"), std::string::npos) << r.points[0].message;
+}
+
+FilmSpec reynolds_spec(CavitationKind law) {
+  FilmSpec s = spec();
+  s.model = FilmModelKind::kReynolds;
+  s.cavitation = law;
+  return s;
+}
+
+// Swift-Stieber at 48x12: the warm-started film reproduces its force only to ~1e-8, so a
+// fixed 1e-10 test failed every speed (issue 16). Accepted at the film's accuracy, the
+// equilibrium is that of an exactly solved film (KLU to 1e-13, which reaches 1e-10): the
+// eccentricity within 1e-6 of it, far below any reported digit.
+TEST(BearingAnalysis, SwiftStieberConvergesAtTheFilmsAccuracy) {
+  const FilmSpec s = reynolds_spec(CavitationKind::kReynolds);
+  const auto film = make_reynolds_film(s);
+  ReynoldsOptions exact_options;
+  exact_options.solver = ReynoldsSolverKind::kKlu;
+  exact_options.tolerance = 1e-13;
+  const auto exact = make_reynolds_film(s, exact_options);
+  BearingAnalysisOptions o = options();
+  o.coefficients = false;
+  const BearingAnalysisResult r = analyze_bearing(*film, o);
+  const BearingAnalysisResult e = analyze_bearing(*exact, o);
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const BearingPoint &p = r.points[i], &q = e.points[i];
+    ASSERT_EQ(p.status, BearingPointStatus::kConverged) << p.message;
+    ASSERT_EQ(q.status, BearingPointStatus::kConverged) << q.message;
+    EXPECT_LE(p.force_residual, 1e-6) << p.speed_hz;
+    EXPECT_LE(q.force_residual, 1e-10) << q.speed_hz;
+    EXPECT_LT((p.eccentricity - q.eccentricity).norm(), 1e-6 * s.clearance) << p.speed_hz;
+  }
+}
+
+// A film solved only to 1e-3 cannot resolve its force to the 1e-6 an equilibrium is accepted
+// at: a failure that says so, not an equilibrium at its noise.
+TEST(BearingAnalysis, LooseFilmIsNotAcceptedAtItsNoise) {
+  ReynoldsOptions loose;
+  loose.tolerance = 1e-3;
+  const auto film = make_reynolds_film(reynolds_spec(CavitationKind::kReynolds), loose);
+  BearingAnalysisOptions o = options();
+  o.speeds_hz = {100.0};
+  const BearingPoint p = analyze_bearing(*film, o).points.front();
+  ASSERT_EQ(p.status, BearingPointStatus::kNotConverged);
+  EXPECT_GT(p.force_residual, 1e-6) << p.message;
+  EXPECT_NE(p.message.find("the film resolves its force only to"), std::string::npos)
+      << p.message;
+}
+
+// Overload: the message names the requested load and the best iterate at it, not a level of
+// the load continuation.
+TEST(BearingAnalysis, FailureReportsTheIterateAtTheRequestedLoad) {
+  const auto film = make_reynolds_film(reynolds_spec(CavitationKind::kReynolds));
+  BearingAnalysisOptions o = options();
+  o.speeds_hz = {50.0};
+  o.load = 1e6;
+  const BearingPoint p = analyze_bearing(*film, o).points.front();
+  ASSERT_NE(p.status, BearingPointStatus::kConverged);
+  EXPECT_NE(p.message.find("load 1e+06 N: no static equilibrium found"), std::string::npos)
+      << p.message;
+  EXPECT_NE(p.message.find("best iterate at 1e+06 N"), std::string::npos) << p.message;
+  EXPECT_GT(p.force_residual, 1e-6) << p.message;
 }
 
 }  // namespace
