@@ -120,7 +120,8 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
       return out;
     }
     previous = norm;
-    const FilmCoefficients fc = film_coefficients(p.film, *p.ws, static_state(p, x), o.step_fraction);
+    const FilmCoefficients fc =
+        film_coefficients(p.film, *p.ws, static_state(p, x), o.step_fraction);
     const Eigen::FullPivLU<Eigen::Matrix2d> lu(-fc.stiffness * p.clearance / p.load);
     if (!lu.isInvertible()) {
       out.reason = "the film's stiffness matrix is singular";

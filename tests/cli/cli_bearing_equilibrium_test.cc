@@ -1,7 +1,7 @@
 // `whirl bearing` finds the static equilibrium for every cavitation law on the shipped Laval
 // case at 50-800 Hz and on the README's turbocharger ring command (issue 16: each exited 3
 // with the force residual stuck at the film's noise, 1e-9 to 1e-7 of the load), and a load
-// the film cannot carry fails with the requested load, the iterate at it and the reason.
+// the film cannot carry is exit 3 naming that load and where the journal ends.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -35,13 +35,14 @@ TEST(CliBearingEquilibrium, ReadmeTurbochargerRingCommandConverges) {
                        6);
 }
 
-TEST(CliBearingEquilibrium, OverloadNamesTheLoadTheIterateAndTheReason) {
+// The gap grid carries 1e6 N only at eps 0.99997 (the contact limit): exit 3 at that load.
+// (A Newton failure's message is checked in tests/unit/bearing_analysis_test.cc.)
+TEST(CliBearingEquilibrium, OverloadIsExit3AtTheRequestedLoad) {
   const CliRun run = run_whirl("bearing " + source_case("laval_circular.toml") +
                                " --speeds 50 --load 1e6 --set bearings.0.film.cavitation=reynolds");
   EXPECT_EQ(run.exit_code, 3) << run.err;
-  EXPECT_NE(run.err.find("load 1e+06 N: no static equilibrium found"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("best iterate at 1e+06 N: eccentricity ratio"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("force residual"), std::string::npos) << run.err;
+  for (const char* part : {"load 1e+06 N: equilibrium at eccentricity ratio 0.9999", "(1 - 0.99) c"})
+    EXPECT_NE(run.err.find(part), std::string::npos) << run.err;
 }
 
 }  // namespace

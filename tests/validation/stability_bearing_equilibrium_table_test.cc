@@ -117,7 +117,8 @@ void check(const BearingSize& size, CavitationKind law, const char* law_name, in
                                           law_name, n_phi, n_x, c.ld, c.row.eps, c.row.sommerfeld);
     ASSERT_EQ(p.status, BearingPointStatus::kConverged) << where << ": " << p.message;
     std::cout << where << ": eps " << p.eccentricity_ratio << ", attitude "
-              << p.attitude_angle_deg << " deg (" << (c.published ? "R&B " : "forward ") << c.row.attitude_deg << "), residual "
+              << p.attitude_angle_deg << " deg (" << (c.published ? "R&B " : "forward ")
+              << c.row.attitude_deg << "), residual "
               << p.force_residual << ", " << p.iterations << " iterations\n";
     EXPECT_NEAR(p.eccentricity_ratio, c.row.eps, kEccentricityTolerance) << where;
     if (c.row.attitude_deg > 0.0 && (c.row.eps >= 0.4 || !c.published))
@@ -126,7 +127,7 @@ void check(const BearingSize& size, CavitationKind law, const char* law_name, in
 }
 
 // Under AddressSanitizer (CI runs this suite there for memory errors, ~10x slower) only the
-// 48x12 grid of the small bearing: the same code paths at a twentieth of the 10 s.
+// 48x12 grid of the small bearing: the same code paths at a sixth of the 2.5 s in Release.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
 #else
