@@ -199,7 +199,7 @@ double load_continuation(const StaticProblem& p, const ModelState& base, double 
   constexpr int kMaxCuts = 3;
   double reached = 0.0, step = 1.0 / o.load_steps;
   for (int cuts = 0; reached < 1.0;) {
-    const double scale = std::min(1.0, reached + step);
+    const double scale = reached + step > 1.0 - 1e-12 ? 1.0 : reached + step;  // 10 x 0.1 = 1
     Eigen::VectorXd trial = x;
     const NewtonOutcome out = newton(p, base, scale, f_static, o, trial, result);
     if (out.converged) {
