@@ -26,7 +26,11 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
 
 CommandContext::CommandContext(const CommonOptions& options) : options_(options) {}
 
-CaseSpec CommandContext::read_case() const { return whirl::read_case(options_.case_file, options_.sets); }
+CaseSpec CommandContext::read_case() const {
+  CaseSpec spec = whirl::read_case(options_.case_file, options_.sets);
+  for (const auto& note : spec.notes) say("whirl: note: " + note);
+  return spec;
+}
 
 const std::filesystem::path& CommandContext::out() const {
   if (out_.empty()) {

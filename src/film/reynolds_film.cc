@@ -150,7 +150,7 @@ class ReynoldsFilm final : public FilmModel {
     // 1 Pa keeps the smooth cut-off defined at rest (where the field is uniform anyway).
     const CavitationLaw law{spec_.cavitation, spec_.cavitation_pressure,
                             options_.smooth_width * pressure_scale(speeds) + 1.0};
-    const int n = grid_.size();
+    const int n = static_cast<int>(grid_.size());
     const bool had_field = ws.warm;
     const FieldHistory::State u = history_state(k, speeds);
     if (!ws.warm) {

@@ -84,6 +84,11 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
   if (spec.n_x < 2) {
     throw std::invalid_argument(fmt::format("film: n_x = {}; expected >= 2", spec.n_x));
   }
+  if (size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw std::invalid_argument(fmt::format(
+        "film: grid {} x {}; expected at most {} nodes (node indices are int)", spec.n_phi,
+        spec.n_x, std::numeric_limits<int>::max()));
+  }
   for (std::size_t n = 0; n < spec.supply.size(); ++n) validate_zone(spec, n, spec.supply[n]);
   if (gap_ && !spec.supply.empty()) {
     throw std::invalid_argument(fmt::format(
@@ -122,7 +127,7 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
     sinl_f_[j] = std::sin(lobes_ * pf);
   }
 
-  const int n = size();
+  const int n = static_cast<int>(size());
   dirichlet_.assign(n, 0);
   for (auto& a : alpha_) a.assign(n, 1.0);
   for (auto& v : value_) v.assign(n, 0.0);
@@ -337,7 +342,7 @@ Eigen::VectorXd ReynoldsGrid::node_angles(const ReynoldsColumns& c) const {
 
 void ReynoldsGrid::assemble(const FilmKinematics& k, const ReynoldsColumns& c,
                             ReynoldsStencil& s) const {
-  const int n = size();
+  const int n = static_cast<int>(size());
   s.a_e.resize(n);
   s.a_w.resize(n);
   s.a_n.resize(n);

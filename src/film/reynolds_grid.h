@@ -128,7 +128,8 @@ class ReynoldsGrid {
 
   int n_phi() const { return n_phi_; }
   int n_x() const { return n_x_; }
-  int size() const { return n_phi_ * n_x_; }
+  // Number of nodes; in size_t, as n_phi * n_x overflows int on grids a case can name.
+  std::size_t size() const { return static_cast<std::size_t>(n_phi_) * static_cast<std::size_t>(n_x_); }
   bool is_gap_grid() const { return gap_; }
   // dxi: the node spacing of the uniform grid, the mean spacing of the gap grid.
   double dphi() const { return dphi_; }

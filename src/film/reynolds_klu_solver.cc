@@ -21,7 +21,7 @@ constexpr ReynoldsGrid::Arm kArms[4] = {ReynoldsGrid::kEast, ReynoldsGrid::kWest
 }  // namespace
 
 ReynoldsKluSolver::ReynoldsKluSolver(const ReynoldsGrid& grid)
-    : grid_(grid), n_(grid.size()), klu_(new Klu) {
+    : grid_(grid), n_(static_cast<int>(grid.size())), klu_(new Klu) {
   // Compressed columns of the 5-point pattern; it is symmetric, so column j holds j and
   // j's neighbours.
   col_start_.assign(n_ + 1, 0);

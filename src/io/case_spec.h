@@ -196,6 +196,9 @@ struct CaseSpec {
   RunupSpec runup;
   SpectrogramSpec spectrogram;
   VerifySpec verify;
+  // Remarks for the user that are not problems, located like them (e.g. keys of another
+  // speed profile ignored because --set switched the profile); the CLI prints them.
+  std::vector<std::string> notes;
 };
 
 // Name of node i for messages: its name, or "node N" (1-based).

@@ -144,5 +144,48 @@ TEST(CliBadInput, UnknownOptionIsBadInput) {
   EXPECT_EQ(run.exit_code, 2);
 }
 
+TEST(CliBadInput, DirectoryIsNotACaseFile) {
+  const CliRun run = run_whirl("check " + std::string(WHIRL_SOURCE_DIR) + "/cases");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("/cases: is a directory; expected a case file"), std::string::npos)
+      << run.err;
+}
+
+// 65536 x 65536 overflowed the node count in int and crashed check, modes and campbell.
+TEST(CliBadInput, HugeFilmGridIsRefused) {
+  const std::string set = "--set bearings.0.film.grid=[65536,65536]";
+  for (const std::string command : {"check", "modes --speed 100"}) {
+    const CliRun run = run_whirl(command + " " + source_case("laval_circular.toml") + " " + set);
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
+    EXPECT_NE(run.err.find(set + ": bearings[0].film.grid = [65536, 65536]; expected at most"),
+              std::string::npos)
+        << run.err;
+  }
+}
+
+TEST(CliBadInput, UnknownSpectrogramChannelIsRefusedBeforeTheRun) {
+  const CliRun run = run_whirl("verify " + source_case("laval_circular.toml") +
+                               " --set spectrogram.channel=nowhere.y");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("--set spectrogram.channel=nowhere.y: spectrogram.channel = "
+                         "\"nowhere.y\"; expected"),
+            std::string::npos)
+      << run.err;
+}
+
+// Switching the profile from the command line ignores the file's ramp keys, with a note.
+TEST(CliBadInput, ProfileSwitchedBySetNotesTheIgnoredKeys) {
+  const std::string path = source_case("laval_circular.toml");
+  const CliRun run = run_whirl("check " + path + " --set runup.profile=constant");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("whirl: note: " + path + ":"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("runup.speed_end = "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("ignored (not used with profile = \"constant\", set by --set "
+                         "runup.profile=constant)"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run_whirl("check " + path + " --set runup.profile=constant --quiet").err, "");
+}
+
 }  // namespace
 }  // namespace whirl::test

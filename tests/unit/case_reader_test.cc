@@ -739,5 +739,99 @@ TEST(CaseReaderSet, BadPathAndBadValueNameTheArgument) {
                      "--set verify..tolerance=1: key 'verify..tolerance' has an empty part");
 }
 
+// The Reynolds solvers order the periodic phi grid red-black: an odd n_phi is refused at
+// its place in the file, or at the --set argument that wrote it.
+TEST(CaseReader, OddPhiGridIsRefusedWithItsLocation) {
+  const std::string text = kSmall + "grid = [47, 12]\n";
+  expect_one_problem(problems_of(text),
+                     "case.toml:22:9: bearings[0].film.grid[0] = 47; expected an even n_phi",
+                     "red-black");
+  expect_one_problem(problems_of(kSmall, {"bearings.0.film.grid=[47,12]"}),
+                     "--set bearings.0.film.grid=[47,12]: bearings[0].film.grid[0] = 47; "
+                     "expected an even n_phi");
+  EXPECT_EQ(read_case_string(kSmall + "grid = [46, 12]\n", "case.toml").bearings[0].film.n_phi, 46);
+}
+
+// n_phi * n_x overflowed int at 65536 x 65536 (a crash); the grid is bounded by memory.
+TEST(CaseReader, FilmGridIsBoundedByMemory) {
+  expect_one_problem(problems_of(kSmall + "grid = [65536, 65536]\n"),
+                     "case.toml:22:8: bearings[0].film.grid = [65536, 65536]; expected at most "
+                     "1048576 nodes n_phi * n_x (4294967296 here)",
+                     "bytes per node");
+  expect_one_problem(problems_of(kSmall, {"bearings.0.film.grid=[2048,514]"}),
+                     "--set bearings.0.film.grid=[2048,514]: bearings[0].film.grid = [2048, 514]; "
+                     "expected at most 1048576 nodes");
+  const CaseSpec c = read_case_string(kSmall + "grid = [2048, 512]\n", "case.toml");  // the bound
+  EXPECT_EQ(c.bearings[0].film.n_phi * c.bearings[0].film.n_x, 1 << 20);
+}
+
+// Channel names are known from the nodes and bearings: a typo is refused before any run.
+TEST(CaseReader, UnknownChannelsAreRefused) {
+  const std::string runup = kSmall + "[runup]\nspeed_start = 1\nspeed_end = 2\nduration = 1\n";
+  expect_one_problem(problems_of(runup + "record = [\"disk.y\", \"nowhere.q\"]\n"),
+                     "case.toml:26:21: runup.record[1] = \"nowhere.q\"; expected one of the "
+                     "channels of this case: time, speed, journal.y, journal.z, disk.y, disk.z, "
+                     "left.eps, left.fy, left.fz");
+  expect_one_problem(problems_of(runup, {"runup.record=[\"nowhere.q\"]"}),
+                     "--set runup.record=[\"nowhere.q\"]: runup.record[0] = \"nowhere.q\"; "
+                     "expected one of the channels");
+  expect_one_problem(problems_of(kSmall, {"spectrogram.channel=dsk.y"}),
+                     "--set spectrogram.channel=dsk.y: spectrogram.channel = \"dsk.y\"; expected "
+                     "a channel of this case (did you mean \"disk.y\"?)");
+  // A channel that exists but is not recorded has no spectrogram.
+  expect_one_problem(problems_of(runup, {"runup.record=[\"disk.z\"]", "spectrogram.channel=disk.y"}),
+                     "--set spectrogram.channel=disk.y: spectrogram.channel = \"disk.y\"; "
+                     "expected a recorded channel: add it to runup.record (runup.record lists "
+                     "\"disk.z\")");
+  const CaseSpec c = read_case_string(
+      runup, "case.toml", {"runup.record=[\"disk.z\", \"left.eps\"]", "spectrogram.channel=disk.z"});
+  EXPECT_EQ(c.runup.record, (std::vector<std::string>{"disk.z", "left.eps"}));
+}
+
+// Channels are not checked against a rotor or bearings that had problems of their own
+// (the names would be wrong, not the channel).
+TEST(CaseReader, ChannelsAreNotCheckedAfterRotorProblems) {
+  expect_one_problem(problems_of(replaced(kSmall, "name = \"left\"", "name = 3"),
+                                 {"spectrogram.channel=left.eps"}),
+                     "case.toml:14:8: bearings[0].name = 3; expected a string");
+}
+
+// --set switching the speed profile ignores the file's keys of the other profile, with a
+// note; a file that mixes them, or a --set of such a key, stays an error.
+TEST(CaseReaderSet, ProfileSwitchIgnoresTheOtherProfilesKeys) {
+  const std::string runup =
+      kSmall + "[runup]\nspeed_start = 10\nspeed_end = 100\nramp_end = 2\nduration = 3\n";
+  const CaseSpec c = read_case_string(runup, "case.toml", {"runup.profile=constant"});
+  EXPECT_EQ(c.runup.profile, SpeedProfileKind::kConstant);
+  EXPECT_EQ(c.runup.speed_end_hz, 10.0);
+  EXPECT_EQ(c.runup.ramp_end, 3.0);
+  ASSERT_EQ(c.notes.size(), 2u) << ::testing::PrintToString(c.notes);
+  EXPECT_EQ(c.notes[0],
+            "case.toml:25:12: runup.ramp_end = 2; ignored (not used with profile = "
+            "\"constant\", set by --set runup.profile=constant)");
+  EXPECT_EQ(c.notes[1],
+            "case.toml:24:13: runup.speed_end = 100; ignored (not used with profile = "
+            "\"constant\", set by --set runup.profile=constant)");
+  EXPECT_TRUE(read_case_string(runup, "case.toml").notes.empty());
+  const auto mixed = problems_of(runup + "profile = \"constant\"\n");
+  ASSERT_EQ(mixed.size(), 2u) << ::testing::PrintToString(mixed);
+  EXPECT_EQ(mixed[1],
+            "case.toml:24:13: runup.speed_end = 100; unknown key here (not used with "
+            "profile = \"constant\")");
+  expect_one_problem(problems_of(runup, {"runup.profile=constant", "runup.hold=1"}),
+                     "--set runup.hold=1: runup.hold = 1; unknown key here (not used with "
+                     "profile = \"constant\")");
+}
+
+TEST(CaseReader, DirectoryIsNotACaseFile) {
+  try {
+    read_case(WHIRL_SOURCE_DIR "/cases");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              WHIRL_SOURCE_DIR "/cases: is a directory; expected a case file (TOML)");
+  }
+}
+
 }  // namespace
 }  // namespace whirl

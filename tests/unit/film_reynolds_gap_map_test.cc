@@ -152,7 +152,7 @@ TEST(FilmReynoldsGapMap, StencilIsASymmetricMMatrix) {
   ReynoldsStencil st;
   grid.evaluate_columns(k, c);
   grid.assemble(k, c, st);
-  for (int i = 0; i < grid.size(); ++i) {
+  for (int i = 0; i < static_cast<int>(grid.size()); ++i) {
     EXPECT_GT(st.a_e[i], 0.0);
     EXPECT_GT(st.a_w[i], 0.0);
     EXPECT_GE(st.a_n[i], 0.0);

@@ -85,7 +85,7 @@ TEST(FilmReynoldsGrid, StencilIsAnMMatrixAtHighEccentricity) {
     peclet = std::max(peclet, 3 * std::abs(c.dh[j]) * grid.dphi() / (2 * c.h[j]));
   }
   EXPECT_GT(peclet, 1.0);
-  for (int i = 0; i < grid.size(); ++i) {
+  for (int i = 0; i < static_cast<int>(grid.size()); ++i) {
     EXPECT_GE(st.a_e[i], 0.0);
     EXPECT_GE(st.a_w[i], 0.0);
     EXPECT_GE(st.a_n[i], 0.0);
