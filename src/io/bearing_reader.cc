@@ -12,11 +12,12 @@ namespace whirl::case_io {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Nodes of one Reynolds film at most: its workspace (stencil, solver factors, fields) takes
-// about kFilmBytesPerNode per node, so this bound keeps a film under ~1 GB of memory
-// (docs/numerics.md, "film grid bound").
+// Nodes of one Reynolds film at most: its grid and workspace (stencil, solver, fields) take
+// about kFilmBytesPerNode per node, so a film at the bound needs ~0.3 GB per workspace (one
+// per thread); n_phi * n_x of a typo (65536 x 65536) is refused before it is allocated
+// (docs/numerics.md, "Film grid bound").
 constexpr long long kMaxFilmNodes = 1LL << 20;
-constexpr int kFilmBytesPerNode = 1000;
+constexpr int kFilmBytesPerNode = 260;
 
 // The tables inside a bearing: films with their grids, profiles and supply zones, and
 // the linear bearing's matrices.
@@ -40,7 +41,7 @@ class BearingParts {
                                     key, *n_phi));
     } else if (n_phi && n_x && static_cast<long long>(*n_phi) * *n_x > kMaxFilmNodes) {
       ctx_.add(*g, fmt::format("{} = {}; expected at most {} nodes n_phi * n_x ({} here): a "
-                               "film's workspace takes about {} bytes per node",
+                               "film takes about {} bytes per node and thread",
                                key, show(*g), kMaxFilmNodes,
                                static_cast<long long>(*n_phi) * *n_x, kFilmBytesPerNode));
     }

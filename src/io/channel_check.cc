@@ -79,13 +79,17 @@ void check_channels(Context& ctx, const toml::table& root, const CaseSpec& spec)
   const Channels channels = case_channels(spec);
   const auto* record = root.at_path("runup.record").as_array();
   const bool listed = record != nullptr && !spec.runup.record.empty();
+  bool record_known = true;
   if (listed) {
     for (std::size_t i = 0; i < record->size(); ++i) {
-      check_known(ctx, (*record)[i], fmt::format("runup.record[{}]", i), channels.all);
+      record_known = check_known(ctx, (*record)[i], fmt::format("runup.record[{}]", i),
+                                 channels.all) &&
+                     record_known;
     }
   }
   const auto* channel = root.at_path("spectrogram.channel").as_string();
-  if (channel == nullptr || !check_known(ctx, *channel, "spectrogram.channel", channels.all)) {
+  if (channel == nullptr || !check_known(ctx, *channel, "spectrogram.channel", channels.all) ||
+      !record_known) {
     return;
   }
   // The spectrogram is computed from the recording: its channel must be in it.

@@ -757,7 +757,7 @@ TEST(CaseReader, FilmGridIsBoundedByMemory) {
   expect_one_problem(problems_of(kSmall + "grid = [65536, 65536]\n"),
                      "case.toml:22:8: bearings[0].film.grid = [65536, 65536]; expected at most "
                      "1048576 nodes n_phi * n_x (4294967296 here)",
-                     "bytes per node");
+                     "bytes per node and thread");
   expect_one_problem(problems_of(kSmall, {"bearings.0.film.grid=[2048,514]"}),
                      "--set bearings.0.film.grid=[2048,514]: bearings[0].film.grid = [2048, 514]; "
                      "expected at most 1048576 nodes");
@@ -772,7 +772,8 @@ TEST(CaseReader, UnknownChannelsAreRefused) {
                      "case.toml:26:21: runup.record[1] = \"nowhere.q\"; expected one of the "
                      "channels of this case: time, speed, journal.y, journal.z, disk.y, disk.z, "
                      "left.eps, left.fy, left.fz");
-  expect_one_problem(problems_of(runup, {"runup.record=[\"nowhere.q\"]"}),
+  // One problem: the unknown channel, not also the spectrogram's channel missing from it.
+  expect_one_problem(problems_of(runup, {"runup.record=[\"nowhere.q\"]", "spectrogram.channel=disk.y"}),
                      "--set runup.record=[\"nowhere.q\"]: runup.record[0] = \"nowhere.q\"; "
                      "expected one of the channels");
   expect_one_problem(problems_of(kSmall, {"spectrogram.channel=dsk.y"}),
