@@ -70,6 +70,19 @@ TEST(FilmReynoldsGrid, ColumnsMatchFilmGeometry) {
 
 // At eps = 0.99 the expanded form's cell Peclet number 3 |h'| dphi / (2h) exceeds 1 near
 // the minimum film; the flux form must still give an M-matrix (also at cut cells).
+// 65536 x 65536 nodes overflowed int in size() (a crash); the count is size_t and a grid
+// beyond int node indices is refused before anything is allocated.
+TEST(FilmReynoldsGrid, NodeCountDoesNotOverflow) {
+  FilmSpec s = film();
+  s.n_phi = 65536;
+  s.n_x = 65536;
+  const FilmGeometry g(s);
+  EXPECT_THROW((void)ReynoldsGrid(s, g), std::invalid_argument);
+  s.n_phi = 48;
+  s.n_x = 12;
+  EXPECT_EQ(ReynoldsGrid(s, g).size(), 576u);
+}
+
 TEST(FilmReynoldsGrid, StencilIsAnMMatrixAtHighEccentricity) {
   FilmSpec s = film();
   s.supply = {SupplyZoneSpec{0.05, 0.4, -0.001, 0.003, 2e5}};
