@@ -30,6 +30,7 @@ CommandContext::CommandContext(const CommonOptions& options) : options_(options)
 
 CaseSpec CommandContext::read_case() const {
   CaseSpec spec = whirl::read_case(options_.case_file, options_.sets);
+  for (const auto& note : spec.notes) say("whirl: note: " + note);
   check_output_directory(options_.out_dir, output_files(options_.command));
   return spec;
 }
