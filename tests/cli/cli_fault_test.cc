@@ -10,7 +10,7 @@
 
 #include <regex>
 
-#include "cli/cli_test_support.h"
+#include "support/cli_run.h"
 
 namespace whirl::test {
 namespace {
