@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <numbers>
 #include <set>
 #include <stdexcept>
+
+#include "transient/speed_profile.h"
 
 namespace whirl {
 
@@ -155,7 +156,6 @@ ModelChannels::ModelChannels(const Model& model, const std::vector<std::string>&
 
 void ModelChannels::evaluate(double t, const ModelState& s, ModelWorkspace& ws, std::span<double> row,
                              const KnownBearingForces& known) const {
-  constexpr double kHzPerRad = 0.5 / std::numbers::pi;
   std::vector<BearingOutput> out;
   if (needs_bearings_) {
     out.resize(model_->bearings.size());

@@ -8,14 +8,14 @@
 // Velocities of massless DOFs (zero rows of M) and ring speeds with J_R = 0 are algebraic
 // (IDASetId); consistent initial values come from IDACalcIC. A massless DOF's row is
 // replaced by v_Z - v*_Z(q, other velocities, t), v*_Z solving the massless rows' force
-// balance by a nested damped Newton iteration (runup.cc says why), so IDA never iterates
+// balance by a nested damped Newton iteration (massless_balance.h), so IDA never iterates
 // on the film's strongly nonlinear velocity dependence itself. The shaft speed follows the
 // [runup] profile; the unbalance phase is its integral. The Jacobian is the analytic
 // structural part plus each bearing's finite-difference coefficients on its own DOFs, its
 // ring speed and (a profiled ring) its ring angle (massless rows: premultiplied by the
 // inverse of their velocity block), in a dense matrix
 // (small systems) or a sparse one factorized by KLU. Absolute tolerances per DOF kind:
-// runup.cc, setup_tolerances().
+// runup_tolerances.h.
 #pragma once
 
 #include <atomic>
@@ -76,7 +76,7 @@ struct RunupStatistics {
   long massless_iterations = 0;  // Newton steps of the massless DOFs' force balance
   long massless_balances = 0;    // its evaluations (each evaluates the bearings on them once)
   long massless_jacobians = 0;   // its difference Jacobians (a few balances each)
-  // omega_v of the velocity tolerances (runup.cc, setup_tolerances()): max(top shaft speed,
+  // omega_v of the velocity tolerances (runup_tolerances.h): max(top shaft speed,
   // highest natural frequency of the undamped structure with the massless DOFs condensed,
   // without RunupOptions::massless_mass), rad/s; the non-film DOFs' velocity tolerance is
   // omega_v times their position tolerance.

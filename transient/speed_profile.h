@@ -4,11 +4,14 @@
 // Before t = 0 the speed is held at its value at t = 0 (used for settling).
 #pragma once
 
+#include <numbers>
 #include <vector>
 
 #include "io/case_spec.h"
 
 namespace whirl {
+
+inline constexpr double kHzPerRad = 0.5 / std::numbers::pi;  // rad/s to Hz
 
 class SpeedProfile {
  public:

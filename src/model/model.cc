@@ -37,8 +37,9 @@ BearingInput bearing_input(const BearingPlacement& p, const ModelState& s) {
 
 void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
                               Eigen::Ref<Eigen::VectorXd> f,
-                              Eigen::Ref<Eigen::VectorXd> torque) const {
+                              Eigen::Ref<Eigen::VectorXd> torque, const std::vector<bool>& only) const {
   for (std::size_t b = 0; b < bearings.size(); ++b) {
+    if (!only.empty() && !only[b]) continue;
     const BearingPlacement& p = bearings[b];
     const BearingOutput out = p.bearing->evaluate(bearing_input(p, s), *ws.bearings[b]);
     for (std::size_t i = 0; i < p.dofs.size(); ++i) f(p.dofs[i]) += out.force(i);

@@ -46,9 +46,10 @@ struct Model {
 
   ModelWorkspace make_workspace() const;
   ModelState rest_state() const;  // everything centred and at rest
-  // Adds the bearing forces to f (size num_positions) and the ring torques to torque.
+  // Adds the bearing forces to f (size num_positions) and the ring torques to torque; with
+  // `only` (one flag per bearing), those of the flagged bearings alone.
   void add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
-                         Eigen::Ref<Eigen::VectorXd> torque) const;
+                         Eigen::Ref<Eigen::VectorXd> torque, const std::vector<bool>& only = {}) const;
   // Unbalance forces at shaft angle phi and speed omega (rad/s), added to f.
   void add_unbalance_loads(double shaft_angle, double omega, double omega_dot,
                            Eigen::Ref<Eigen::VectorXd> f) const;

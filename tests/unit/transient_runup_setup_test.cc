@@ -1,6 +1,6 @@
 // What the run-up (transient/runup.h) sets up before it integrates, seen through run_runup:
 // the Jacobian's ring-angle column (a ring whose loads depend on its angle), the velocity
-// tolerances' frequency omega_v (runup.cc, setup_tolerances(): the massless DOFs condensed
+// tolerances' frequency omega_v (transient/runup_tolerances.h: the massless DOFs condensed
 // statically, by a pseudo-inverse where their stiffness block K_ZZ is singular, and
 // RunupOptions::massless_mass left out), and the error when a singular K_ZZ couples to the
 // DOFs with mass.

@@ -265,8 +265,8 @@ TEST(Runup, CoupledMasslessJournalsGetAnExactForceBalanceJacobian) {
 // cosine run-up of cases/laval_circular.toml to 6 s): the journals whirl at eps up to
 // 0.99, where the film's damping is strongly anisotropic and turns with the eccentricity.
 // The force balance's carried slope, turned with each journal, and its start, extrapolated
-// in the journals' frames, keep it to about 1.5 film evaluations per residual (runup.cc,
-// massless_start(); the balance solved to 0.1 of IDA's tolerance). Measured: 0.0083
+// in the journals' frames, keep it to about 1.5 film evaluations per residual (massless_balance.cc,
+// MasslessBalance::start(); the balance solved to 0.1 of IDA's tolerance). Measured: 0.0083
 // difference Jacobians per balance and 1.47 balances per residual or Jacobian evaluation
 // of IDA; with the slope left unturned 0.088 and 2.62; started from IDA's predicted
 // velocities the run fails; with the last solution turned but not extrapolated 0.0070 and
