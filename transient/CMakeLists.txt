@@ -1,4 +1,6 @@
 # whirl::transient: SUNDIALS run-ups, speed profiles, recorders, spectrograms, onsets.
+# The run-up: runup.cc (driver) on ida_session (SUNDIALS) and runup_problem, which composes
+# reduced_dae, runup_tolerances, massless_balance and runup_jacobian (private headers).
 file(GLOB WHIRL_TRANSIENT_SOURCES CONFIGURE_DEPENDS *.cc)
 add_library(whirl_transient ${WHIRL_TRANSIENT_SOURCES})
 add_library(whirl::transient ALIAS whirl_transient)

@@ -177,19 +177,19 @@ long IdaSession::steps() const {
   return n + finished_segments_.steps;
 }
 
-void IdaSession::add_current_counters(RunupStatistics& st) const {
+void IdaSession::add_current_counters(RunupStatistics& statistics) const {
   for (const auto& [get, field] : kCounters) {
     long n = 0;
     get(handles_.ida, &n);
-    st.*field += n;
+    statistics.*field += n;
   }
 }
 
-void IdaSession::add_statistics(RunupStatistics& st) const {
-  for (const auto& [get, field] : kCounters) st.*field += finished_segments_.*field;
-  add_current_counters(st);
-  IDAGetLastOrder(handles_.ida, &st.last_order);
-  IDAGetLastStep(handles_.ida, &st.last_step);
+void IdaSession::add_statistics(RunupStatistics& statistics) const {
+  for (const auto& [get, field] : kCounters) statistics.*field += finished_segments_.*field;
+  add_current_counters(statistics);
+  IDAGetLastOrder(handles_.ida, &statistics.last_order);
+  IDAGetLastStep(handles_.ida, &statistics.last_step);
 }
 
 // A closed film or a RecoverableStepError: 1 (IDA retries with a smaller step); any other

@@ -66,8 +66,8 @@ class IdaSession {
   double time() const { return time_; }
   const double* y() const;
   long steps() const;  // over all segments so far
-  // IDA's counters summed over the segments, the last order and step, added to st.
-  void add_statistics(RunupStatistics& st) const;
+  // IDA's counters summed over the segments added to statistics; its last order and step.
+  void add_statistics(RunupStatistics& statistics) const;
   const std::optional<IdaFailure>& failure() const { return failure_; }
   const CallbackEvents& events() const { return events_; }
 
@@ -89,7 +89,7 @@ class IdaSession {
   };
 
   void create_linear_solver(bool sparse);
-  void add_current_counters(RunupStatistics& st) const;
+  void add_current_counters(RunupStatistics& statistics) const;
   void restart();
   template <class Body>
   int guarded(double t, N_Vector y, Body&& body);

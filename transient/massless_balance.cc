@@ -245,32 +245,32 @@ Eigen::VectorXd MasslessBalance::balance(const Eigen::VectorXd& vz, const Eigen:
 MasslessBalance::Iteration MasslessBalance::begin(double t, const double* y) {
   const std::vector<int>& z = dae_.massless();
   const int nz = static_cast<int>(z.size());
-  Iteration it;
-  it.t = t;
-  it.velocity_step = std::isfinite(film_clearance_) ? film_velocity_step(film_clearance_, dae_.state().shaft_speed)
+  Iteration iterate;
+  iterate.t = t;
+  iterate.velocity_step = std::isfinite(film_clearance_) ? film_velocity_step(film_clearance_, dae_.state().shaft_speed)
                                                     : tolerances_.velocity().maxCoeff();
-  it.vz0.resize(nz);
-  it.tolerance.resize(nz);
+  iterate.vz0.resize(nz);
+  iterate.tolerance.resize(nz);
   for (int a = 0; a < nz; ++a) {
-    it.vz0(a) = y[dae_.velocity_index(z[a])];
-    it.tolerance(a) = kAccuracy * (tolerances_.rtol() * std::abs(it.vz0(a)) + tolerances_.velocity()(z[a]));
+    iterate.vz0(a) = y[dae_.velocity_index(z[a])];
+    iterate.tolerance(a) = kAccuracy * (tolerances_.rtol() * std::abs(iterate.vz0(a)) + tolerances_.velocity()(z[a]));
   }
-  it.base_load = structural_load(y);
-  it.angles = journal_angles(y);
-  it.vz = start(t, it.vz0, it.angles);
-  it.g = balance(it.vz, it.vz0, it.base_load);
-  it.step = it.velocity_step;
-  return it;
+  iterate.base_load = structural_load(y);
+  iterate.angles = journal_angles(y);
+  iterate.vz = start(t, iterate.vz0, iterate.angles);
+  iterate.g = balance(iterate.vz, iterate.vz0, iterate.base_load);
+  iterate.step = iterate.velocity_step;
+  return iterate;
 }
 
 // A fresh slope when none is carried, else the carried one turned with the journals.
-bool MasslessBalance::prepare_slope(Iteration& it) {
-  const bool fresh = slope_.rows() != it.vz.size() || slope_angles_.size() != it.angles.size();
+bool MasslessBalance::prepare_slope(Iteration& iterate) {
+  const bool fresh = slope_.rows() != iterate.vz.size() || slope_angles_.size() != iterate.angles.size();
   if (fresh)
-    differentiate(it);
+    differentiate(iterate);
   else
-    turn_slope(it.angles);
-  slope_angles_ = it.angles;
+    turn_slope(iterate.angles);
+  slope_angles_ = iterate.angles;
   return fresh;
 }
 
@@ -288,21 +288,21 @@ void MasslessBalance::turn_slope(const std::vector<double>& angles) {
   }
 }
 
-// dg/dv_Z at it.vz by central differences with step it.step; columns of one colour share
+// dg/dv_Z at iterate.vz by central differences with step iterate.step; columns of one colour share
 // no row, so one pair of balances differentiates them all.
-void MasslessBalance::differentiate(Iteration& it) {
-  const int nz = static_cast<int>(it.vz.size());
+void MasslessBalance::differentiate(Iteration& iterate) {
+  const int nz = static_cast<int>(iterate.vz.size());
   ++statistics_.jacobians;
-  it.previous_size = 0.0;
+  iterate.previous_size = 0.0;
   slope_.setZero(nz, nz);
   for (const std::vector<int>& colour : colours_) {
-    Eigen::VectorXd plus = it.vz, minus = it.vz;
+    Eigen::VectorXd plus = iterate.vz, minus = iterate.vz;
     for (int j : colour) {
-      plus(j) += it.step;
-      minus(j) -= it.step;
+      plus(j) += iterate.step;
+      minus(j) -= iterate.step;
     }
     const Eigen::VectorXd slope =
-        (balance(plus, it.vz0, it.base_load) - balance(minus, it.vz0, it.base_load)) / (2.0 * it.step);
+        (balance(plus, iterate.vz0, iterate.base_load) - balance(minus, iterate.vz0, iterate.base_load)) / (2.0 * iterate.step);
     for (int j : colour)
       for (int i = 0; i < nz; ++i)
         if (coupling_(i, j)) slope_(i, j) = slope(i);
@@ -326,15 +326,15 @@ void MasslessBalance::secant_update(const Eigen::VectorXd& dv, const Eigen::Vect
 }
 
 // A chord step, kept (true) if it halves the correction; the secant update either way.
-bool MasslessBalance::chord_step(Iteration& it, const Eigen::FullPivLU<Eigen::MatrixXd>& lu,
+bool MasslessBalance::chord_step(Iteration& iterate, const Eigen::FullPivLU<Eigen::MatrixXd>& lu,
                                  const Eigen::VectorXd& dv, double size) {
   try {
-    const Eigen::VectorXd g_trial = balance(it.vz + dv, it.vz0, it.base_load);
-    const double trial_size = it.weighted(lu.solve(g_trial));
-    secant_update(dv, g_trial - it.g);
+    const Eigen::VectorXd g_trial = balance(iterate.vz + dv, iterate.vz0, iterate.base_load);
+    const double trial_size = iterate.weighted(lu.solve(g_trial));
+    secant_update(dv, g_trial - iterate.g);
     if (trial_size <= 0.5 * size) {
-      it.vz += dv;
-      it.g = g_trial;
+      iterate.vz += dv;
+      iterate.g = g_trial;
       return true;
     }
   } catch (const FilmClosedError&) {
@@ -344,22 +344,22 @@ bool MasslessBalance::chord_step(Iteration& it, const Eigen::FullPivLU<Eigen::Ma
 
 // Natural monotonicity test (Deuflhard): accept lambda when the simplified Newton
 // correction shrinks, halve it otherwise; a closed film is just too far.
-bool MasslessBalance::damped_step(Iteration& it, const Eigen::FullPivLU<Eigen::MatrixXd>& lu,
+bool MasslessBalance::damped_step(Iteration& iterate, const Eigen::FullPivLU<Eigen::MatrixXd>& lu,
                                   const Eigen::VectorXd& dv, double size) {
   bool accepted = false;
   for (double lambda = 1.0; !accepted && lambda >= kMinDamping; lambda *= 0.5) {
-    const Eigen::VectorXd trial = it.vz + lambda * dv;
+    const Eigen::VectorXd trial = iterate.vz + lambda * dv;
     Eigen::VectorXd g_trial;
     try {
-      g_trial = balance(trial, it.vz0, it.base_load);
+      g_trial = balance(trial, iterate.vz0, iterate.base_load);
     } catch (const FilmClosedError&) {
       continue;
     }
-    if (it.weighted(lu.solve(g_trial)) < (1.0 - 0.25 * lambda) * size) {
-      it.vz = trial;
-      it.g = g_trial;
+    if (iterate.weighted(lu.solve(g_trial)) < (1.0 - 0.25 * lambda) * size) {
+      iterate.vz = trial;
+      iterate.g = g_trial;
       accepted = true;
-      if (lambda < 1.0) it.previous_size = 0.0;  // a damped step shows no contraction rate
+      if (lambda < 1.0) iterate.previous_size = 0.0;  // a damped step shows no contraction rate
     }
   }
   return accepted;
@@ -374,42 +374,42 @@ void MasslessBalance::fail(const std::string& message) {
 // they contract, a fresh difference slope otherwise, a smaller difference step when no
 // damped step helps (near eps -> 1 the step can exceed the whirl's relative velocity).
 Eigen::VectorXd MasslessBalance::solve(double t, const double* y) {
-  Iteration it = begin(t, y);
-  it.slope_current = prepare_slope(it);
+  Iteration iterate = begin(t, y);
+  iterate.slope_current = prepare_slope(iterate);
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
     ++statistics_.iterations;
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(slope_);
-    const Eigen::VectorXd dv = -lu.solve(it.g);
-    const double size = it.weighted(dv);
+    const Eigen::VectorXd dv = -lu.solve(iterate.g);
+    const double size = iterate.weighted(dv);
     const bool solvable = lu.isInvertible() && std::isfinite(size);
     // Converged when vz + dv is within the tolerance of the solution: about
     // rho / (1 - rho) |dv| for a contraction at rate rho < 1/2 (as in IDA's own test),
     // else |dv| itself.
-    const double rate = it.previous_size > 0.0 ? size / it.previous_size : 1.0;
+    const double rate = iterate.previous_size > 0.0 ? size / iterate.previous_size : 1.0;
     const double distance = rate < 0.5 ? size * rate / (1.0 - rate) : size;
-    it.previous_size = size;
+    iterate.previous_size = size;
     if (solvable && distance <= 1.0) {
-      it.vz += dv;
-      dae_.set_massless_velocities(it.vz);
-      last_solution_ = {t, it.vz, it.angles};
-      return it.vz;
+      iterate.vz += dv;
+      dae_.set_massless_velocities(iterate.vz);
+      last_solution_ = {t, iterate.vz, iterate.angles};
+      return iterate.vz;
     }
-    if (!it.slope_current) {
-      if (!(solvable && chord_step(it, lu, dv, size))) {
-        differentiate(it);
-        it.slope_current = true;
+    if (!iterate.slope_current) {
+      if (!(solvable && chord_step(iterate, lu, dv, size))) {
+        differentiate(iterate);
+        iterate.slope_current = true;
       }
       continue;
     }
     if (!solvable) fail(fmt::format("singular force balance of the massless DOFs at t = {:.6g} s", t));
-    if (damped_step(it, lu, dv, size)) {
-      it.slope_current = false;  // the slope was taken at the previous iterate
+    if (damped_step(iterate, lu, dv, size)) {
+      iterate.slope_current = false;  // the slope was taken at the previous iterate
       continue;
     }
-    if (it.step < kMinStep * it.velocity_step)
+    if (iterate.step < kMinStep * iterate.velocity_step)
       fail(fmt::format("no solution of the massless DOFs' force balance near the predictor at t = {:.6g} s", t));
-    it.step *= 0.01;
-    differentiate(it);
+    iterate.step *= 0.01;
+    differentiate(iterate);
   }
   fail(fmt::format("the massless DOFs' force balance did not converge in {} Newton steps at t = {:.6g} s",
                    kMaxIterations, t));

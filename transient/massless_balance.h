@@ -68,13 +68,13 @@ class MasslessBalance {
   Eigen::VectorXd balance(const Eigen::VectorXd& vz, const Eigen::VectorXd& vz0, const Eigen::VectorXd& base_load);
 
   Iteration begin(double t, const double* y);
-  bool prepare_slope(Iteration& it);
+  bool prepare_slope(Iteration& iterate);
   void turn_slope(const std::vector<double>& angles);
-  void differentiate(Iteration& it);
+  void differentiate(Iteration& iterate);
   void secant_update(const Eigen::VectorXd& dv, const Eigen::VectorXd& dg);
-  bool chord_step(Iteration& it, const Eigen::FullPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& dv,
+  bool chord_step(Iteration& iterate, const Eigen::FullPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& dv,
                   double size);
-  bool damped_step(Iteration& it, const Eigen::FullPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& dv,
+  bool damped_step(Iteration& iterate, const Eigen::FullPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& dv,
                    double size);
   [[noreturn]] void fail(const std::string& message);
 
