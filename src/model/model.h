@@ -47,7 +47,8 @@ struct Model {
 
   ModelWorkspace make_workspace() const;
   ModelState rest_state() const;  // everything centred and at rest
-  // Adds the bearing forces to f (size num_positions) and the ring torques to torque.
+  // Adds the bearing forces to f (size num_positions) and the ring torques to torque; with
+  // `only` (one flag per bearing), those of the flagged bearings alone.
   void add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
                          Eigen::Ref<Eigen::VectorXd> torque) const;
   // The same for the bearings b with include[b] only (include has one entry per bearing).
