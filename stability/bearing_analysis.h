@@ -1,7 +1,7 @@
 // Single-film bearing analysis (`whirl bearing`): static equilibrium of a journal in a
 // stationary bore under a constant load, per speed, with the eccentricity ratio, attitude
 // angle, Sommerfeld number, peak pressure, friction torque and the 8 linearized stiffness
-// and damping coefficients (F = F0 - K dq - C dq', DESIGN.md 2).
+// and damping coefficients (F = F0 - K dq - C dq', docs/design.md §2).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 // Campbell sweep: modal solutions over a list of speeds (in parallel), tracked modes, and the
 // speeds where a tracked mode's real part changes sign (onset of instability and
 // re-stabilisation), each refined by bisection on the speed with re-linearization
-// (DESIGN.md 4.7).
+// (docs/design.md §4.7).
 #pragma once
 
 #include <functional>

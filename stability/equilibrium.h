@@ -1,4 +1,4 @@
-// Static equilibrium of a Model at a shaft speed (DESIGN.md 4.5): Newton on
+// Static equilibrium of a Model at a shaft speed (docs/design.md §4.5): Newton on
 //   F_b(q, 0, w, theta, Omega) + F_g - K q = 0   (rotor and ring positions, supports held),
 //   T_k(q, w) = 0                                 (torque balance of every floating ring),
 // with the Jacobian from Bearing::coefficients(); steps are damped (halved until the

@@ -1,4 +1,4 @@
-// linearize(): the LinearSystem of a Model about an operating point (DESIGN.md 4.6,
+// linearize(): the LinearSystem of a Model about an operating point (docs/design.md §4.6,
 // paper Sec. 2.3): structural M, D + Omega G, K, plus the bearing coefficients
 // (F = F0 - K dq - C dq', Bearing::coefficients) scattered onto their global DOFs, with
 // every kinematic constraint (rotor supports) replaced by a penalty spring, and the data of

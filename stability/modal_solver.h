@@ -26,7 +26,7 @@ namespace whirl {
 
 enum class ModalMethod { kAuto, kDense, kSparse };
 
-// Direction of whirl at the lateral stations (DESIGN.md 2: the rotor spins from +y toward +z).
+// Direction of whirl at the lateral stations (docs/design.md §2: the rotor spins from +y toward +z).
 // kNone: a real (overdamped) eigenvalue has no whirl.
 enum class Whirl { kForward, kBackward, kMixed, kNone };
 const char* to_string(Whirl w);

@@ -1,4 +1,4 @@
-// The stability margin of one design of a lobe screen (DESIGN.md §4.10, docs/screening.md):
+// The stability margin of one design of a lobe screen (docs/design.md §4.10, docs/screening.md):
 // what a Campbell sweep says of it, and the order of designs, best first.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Subsynchronous whirls in a run-up (DESIGN.md 4.9): per spectrogram window the largest
+// Subsynchronous whirls in a run-up (docs/design.md §4.9): per spectrogram window the largest
 // peak below sync_fraction x running speed (and clear of the synchronous line's window
 // leakage, and above a floor of a few bins); a whirl is
 // present while that peak exceeds a threshold for at least min_windows consecutive

@@ -1,4 +1,4 @@
-// Recording of run-up channels (DESIGN.md 4.8): a table of samples kept in memory and
+// Recording of run-up channels (docs/design.md §4.8): a table of samples kept in memory and
 // streamed to a CSV file as the run goes (header row with units, flushed at least every
 // kFlushInterval of simulated time), so an interrupted run keeps what it computed.
 // ModelChannels names and evaluates the channels of a Model: time, shaft speed, node and

@@ -1,4 +1,4 @@
-// Run-ups (DESIGN.md 4.8, paper Sec. 2.3): the Model integrated with SUNDIALS IDA in
+// Run-ups (docs/design.md §4.8, paper Sec. 2.3): the Model integrated with SUNDIALS IDA in
 // residual form F(t, y, y') = 0, y = [q, v, ring speeds, ring angles] over the free DOFs
 // (supports are eliminated):
 //   q' - v = 0
@@ -111,7 +111,7 @@ struct RunupResult {
 // std::runtime_error when the CSV cannot be written; numerical trouble is a status.
 RunupResult run_runup(const Model& model, const RunupOptions& options = {});
 
-// The paper's "transient steady state" (Sec. 3.1, DESIGN.md 4.5): integrate at a constant
+// The paper's "transient steady state" (Sec. 3.1, docs/design.md §4.5): integrate at a constant
 // speed for settle_time from options.initial_state (default: rest) without recording;
 // the state is result.final_state.
 RunupResult settle_at_speed(const Model& model, double speed_hz, double settle_time,

@@ -1,4 +1,4 @@
-// SpeedProfile: the prescribed shaft speed of a run-up (DESIGN.md 4.8, [runup]): constant,
+// SpeedProfile: the prescribed shaft speed of a run-up (docs/design.md §4.8, [runup]): constant,
 // linear ramp, the paper's cosine ramp (eq. A1) or a table. Speed, acceleration and the
 // shaft angle (the integral of the speed, in closed form: the unbalance phase uses it).
 // Before t = 0 the speed is held at its value at t = 0 (used for settling).

@@ -1,6 +1,6 @@
 // The linearizers a Campbell sweep runs on, about the operating point a case asks for
 // ([campbell] linearize_about): the static equilibrium, or the paper's "transient steady
-// state" obtained from the run-up integrator (DESIGN.md §1, §4.5). It lives in transient/
+// state" obtained from the run-up integrator (docs/design.md §1, §4.5). It lives in transient/
 // because the second needs the integrator; the first is stability/'s EquilibriumLinearizer.
 #pragma once
 

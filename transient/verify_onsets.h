@@ -1,4 +1,4 @@
-// The verify comparison (DESIGN.md §4.10): does the linear onset of instability (a Campbell
+// The verify comparison (docs/design.md §4.10): does the linear onset of instability (a Campbell
 // sweep) match the onset of subsynchronous whirl seen in the nonlinear run-up? It takes the
 // results of both analyses; `whirl verify` and `whirl screen --verify-top` run them.
 #pragma once

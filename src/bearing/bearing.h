@@ -36,7 +36,7 @@ struct BearingOutput {
 };
 
 // Jacobians of the local outputs (forces, then the ring torque if any) with respect to
-// the local inputs; sign convention F = F0 - K dq - C dq_dot (DESIGN.md 2), so
+// the local inputs; sign convention F = F0 - K dq - C dq_dot (docs/design.md §2), so
 // stiffness = -dF/dq, damping = -dF/dq_dot, and ring_speed column = -dF/d(ring speed).
 // The shaft speed is a parameter (set by the speed profile), not a DOF: no column.
 struct BearingCoefficients {

@@ -1,6 +1,6 @@
 // Full-floating ring bearing: an inner film between the shaft journal and the ring bore and
 // an outer film between the ring's outer surface and the fixed housing (paper Sec. 2.4,
-// DESIGN.md 4.3). Local positions: journal y, z, ring y, z; the ring also has a speed and
+// docs/design.md §4.3). Local positions: journal y, z, ring y, z; the ring also has a speed and
 // an angle about +x. Loads (film loads are on each film's inner surface; its outer
 // surface carries minus them):
 //   on the shaft:    F_inner

@@ -1,4 +1,4 @@
-// Linear bearing: F = -K(Omega) q - C(Omega) q' on the journal (DESIGN.md 2), with
+// Linear bearing: F = -K(Omega) q - C(Omega) q' on the journal (docs/design.md §2), with
 // K(Omega) = K_0(f) + Omega K_speed and C(Omega) = C_0(f) + Omega C_speed, f = Omega / 2 pi.
 // K_0, C_0 are the constant matrices, or, where a table over speed is given, its linear
 // interpolation (constant beyond the table's ends); a table replaces its constant matrix.

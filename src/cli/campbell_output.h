@@ -1,4 +1,4 @@
-// Writers of a Campbell sweep: the JSON keys of DESIGN.md §5, a CSV series, and the Campbell
+// Writers of a Campbell sweep: the JSON keys of docs/design.md §5, a CSV series, and the Campbell
 // diagram and damping map drawn by gnuplot. Shared by campbell, verify and screen.
 #pragma once
 

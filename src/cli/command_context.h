@@ -14,7 +14,7 @@
 
 namespace whirl::cli {
 
-// The exit codes of DESIGN.md §5; besides, 4 for an exception no other code covers (a bug) and
+// The exit codes of docs/design.md §5; besides, 4 for an exception no other code covers (a bug) and
 // 130 (128 + SIGINT, as shells report it) when SIGINT/SIGTERM stopped the work, results kept.
 enum ExitCode : int {
   kSuccess = 0,

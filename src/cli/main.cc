@@ -1,4 +1,4 @@
-// whirl: the command-line front end. Maps every failure to the exit codes of DESIGN.md §5:
+// whirl: the command-line front end. Maps every failure to the exit codes of docs/design.md §5:
 // 0 success, 1 verification failed, 2 bad input, 3 numerical failure (4 internal error, 130
 // interrupted: ExitCode in command_context.h).
 #include <CLI/CLI.hpp>

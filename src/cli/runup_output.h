@@ -1,4 +1,4 @@
-// Writers of a run-up: the JSON keys of DESIGN.md §5, the spectrogram data, and the plots
+// Writers of a run-up: the JSON keys of docs/design.md §5, the spectrogram data, and the plots
 // (spectrogram with 1X, 0.5X and ring-speed overlays and onsets; orbits with the clearance
 // circle; eccentricity and ring-speed histories). Shared by runup and verify.
 #pragma once

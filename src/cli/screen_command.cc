@@ -1,6 +1,6 @@
 // whirl screen CASE: the stability margin of every design of a grid of lobe shapes and case
 // values, in parallel (threads, MPI ranks), resumable, ranked, with tables and maps
-// (DESIGN.md §4.10, docs/screening.md).
+// (docs/design.md §4.10, docs/screening.md).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -119,7 +119,7 @@ struct ScreenCounts {
   std::size_t computed = 0, skipped = 0, failed = 0, invalid = 0;
 };
 
-// The summary of DESIGN.md §5 but for processes, threads and wall_time_s.
+// The summary of docs/design.md §5 but for processes, threads and wall_time_s.
 nlohmann::json screen_summary(const std::string& case_name, const ScreenTable& table, const ScreenCounts& counts,
                               bool interrupted, const nlohmann::json& verified) {
   const ScreenGrid& grid = table.grid;

@@ -13,7 +13,7 @@ namespace whirl::cli {
 namespace {
 
 // A film whose profile is screened: its key prefix, the surface its profile must sit on (the
-// ring for a floating ring, DESIGN.md §3) or "" to keep the case's, and its name for --film.
+// ring for a floating ring, docs/design.md §3) or "" to keep the case's, and its name for --film.
 struct FilmTarget {
   std::string path, surface, label;
 };

@@ -1,6 +1,6 @@
 // `whirl verify` on one model, shared by `whirl verify` and `whirl screen --verify-top`: the
 // Campbell sweep and the run-up of the model, their comparison (compare_onsets,
-// transient/verify_onsets.h), the summary of DESIGN.md §5, the figures and the exit code.
+// transient/verify_onsets.h), the summary of docs/design.md §5, the figures and the exit code.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,7 +15,7 @@ namespace whirl::cli {
 
 struct VerifyReport {
   VerifyResult outcome;
-  nlohmann::json summary;  // the verify keys of DESIGN.md §5 with the campbell and runup parts
+  nlohmann::json summary;  // the verify keys of docs/design.md §5 with the campbell and runup parts
   int exit_code = kSuccess;  // 0 agree, 1 disagree, 3 numerical failure, 130 interrupted
 };
 

@@ -1,4 +1,4 @@
-// Film thickness and clearance profile of one film (DESIGN.md 4.2).
+// Film thickness and clearance profile of one film (docs/design.md §4.2).
 #include "film/film_geometry.h"
 
 #include <fmt/format.h>

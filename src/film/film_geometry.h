@@ -1,5 +1,5 @@
 // FilmGeometry: clearance profile and film thickness of one journal-bearing film and its
-// time and angle derivatives (DESIGN.md 4.2, paper Sec. 2.4), shared by every film model.
+// time and angle derivatives (docs/design.md §4.2, paper Sec. 2.4), shared by every film model.
 //
 // Conventions: phi is the fixed-frame film angle from +y toward +z. The eccentricity is the
 // inner centre minus the outer centre, so the film is thinnest where n(phi) points along e:
@@ -7,7 +7,7 @@
 //   c(psi)    = c_nom (1 + a cos(n (psi - phi0)))            (circular: a = 0),
 // with theta_s the rotation angle of the surface that carries the profile (angle_outer for
 // surface = bore, angle_inner for surface = journal). A journal profile is treated as the
-// same clearance variation carried by the journal (DESIGN.md 4.2): the film sees only h.
+// same clearance variation carried by the journal (docs/design.md §4.2): the film sees only h.
 // The film is thin: one radius R = FilmSpec::radius serves as R_i = R_a in eqs. (3)-(10),
 // an O(c/R) approximation of the same order as those the Reynolds equation makes.
 #pragma once

@@ -1,5 +1,5 @@
 // The one small interface every film model implements (short, long, reynolds): loads on
-// both surfaces of a fluid film from its kinematic state. Paper Sec. 2.4, DESIGN.md 4.3.
+// both surfaces of a fluid film from its kinematic state. Paper Sec. 2.4, docs/design.md §4.3.
 #pragma once
 
 #include <Eigen/Core>

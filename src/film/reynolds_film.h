@@ -2,7 +2,7 @@
 // film), finite differences on an n_phi x n_x grid (uniform in phi, or clustered at the
 // thinnest film), supply zones by the cut-cell formulas (5)-(6), cavitation gumbel /
 // reynolds (Swift-Stieber) / smooth, forces by eq. (10) and friction torques by eq. (9).
-// DESIGN.md 4.3; the discretization is described in reynolds_grid.h, the solvers in
+// docs/design.md §4.3; the discretization is described in reynolds_grid.h, the solvers in
 // reynolds_psor_solver.h and reynolds_klu_solver.h.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Every kind of bad input ends with exit code 2 and a message naming file:line:column and
-// the key (DESIGN.md §3, §5).
+// the key (docs/design.md §3, §5).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

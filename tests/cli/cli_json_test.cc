@@ -1,4 +1,4 @@
-// `--json` prints exactly one JSON document on stdout with the keys of DESIGN.md §5, and the
+// `--json` prints exactly one JSON document on stdout with the keys of docs/design.md §5, and the
 // Campbell result of the shipped Jeffcott case carries its closed-form onset.
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -213,7 +213,7 @@ TEST(CliScreen, ProfileOptionsSetTheChosenFilmKeys) {
 }
 
 TEST(CliScreen, ZeroAmplitudeIsTheCircularBearing) {
-  // c(phi) = c_nom (1 + amplitude cos(lobes (phi - phase))) (DESIGN.md §3): at amplitude 0
+  // c(phi) = c_nom (1 + amplitude cos(lobes (phi - phase))) (docs/design.md §3): at amplitude 0
   // the lobe count cannot matter and the design is the plain case, as `whirl campbell` sees it.
   const std::string speeds = " --set 'campbell.speeds={from=100,to=900,count=5}'";
   const CliRun run = run_whirl("screen " + source_case("laval_circular.toml") + kShortFilms + speeds +

@@ -1,6 +1,6 @@
 // Unit tests of Bearing::coefficients(), the central finite differences of evaluate():
 // on a linear bearing they must give its matrices, and on a ring bearing whose loads are
-// known polynomials of every input they must give each column with the DESIGN.md 2 sign
+// known polynomials of every input they must give each column with the docs/design.md §2 sign
 // (stiffness = -dF/dq, damping = -dF/dq', ring speed = -dF/d(ring speed)); the shaft speed,
 // a parameter, has no column.
 #include <gtest/gtest.h>

@@ -192,7 +192,7 @@ TEST(FloatingRingBearing, RingAngleColumnOnlyWithAProfileOnTheRing) {
 // (which carries both profiles) by the same angle d turns the forces by d and leaves the
 // torque, so F(theta + d, R p, R v) = R F(theta, p, v) and, at d = 0 with J = dR/dd,
 //   dF/dtheta = J F - dF/dp (J p) - dF/dv (J v),   dT/dtheta = -dT/dp (J p) - dT/dv (J v),
-// i.e. ring_angle = -dF/dtheta from the stiffness and damping columns (DESIGN.md 2 signs).
+// i.e. ring_angle = -dF/dtheta from the stiffness and damping columns (docs/design.md §2 signs).
 // A circular ring (no profile) has exactly zero there (RingAngleColumnOnlyWithAProfileOnTheRing).
 TEST(FloatingRingBearing, LobedRingAngleColumnIsTheDerivativeOfTheLoads) {
   BearingSpec spec = turbine_ring();

@@ -1,7 +1,7 @@
 // Unit tests of linearize() (stability/linearize.h): the assembled matrices of a lumped
 // Jeffcott rotor in a speed-dependent linear bearing, its onset speed end to end
 // (Model -> linearize -> run_campbell) against the closed form c w_n / q, and insensitivity
-// of a supported shaft's eigenvalues to the penalty stiffness (DESIGN.md 4.4).
+// of a supported shaft's eigenvalues to the penalty stiffness (docs/design.md §4.4).
 #include "stability/linearize.h"
 
 #include <gtest/gtest.h>
@@ -97,7 +97,7 @@ TEST(Linearize, SupportedShaftInsensitiveToPenaltyStiffness) {
   ASSERT_EQ(b.modes.size(), 6u);
   EXPECT_TRUE(a.penalty_modes.empty());
   // The support flexibility shifts the eigenvalues by ~ (48 EI / L^3) / k_p ~ 6e-7 at 1e12
-  // N/m: 1e-4 (DESIGN.md) is met with two orders of magnitude to spare.
+  // N/m: 1e-4 (docs/design.md §4.4) is met with two orders of magnitude to spare.
   for (int j = 0; j < 6; ++j)
     EXPECT_LT(std::abs(a.modes[j].eigenvalue - b.modes[j].eigenvalue), 1e-4 * std::abs(b.modes[j].eigenvalue))
         << "mode " << j;

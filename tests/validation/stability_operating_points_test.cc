@@ -1,4 +1,4 @@
-// DESIGN.md 4.5: the two operating points of the linearization, the static equilibrium and
+// docs/design.md §4.5: the two operating points of the linearization, the static equilibrium and
 // the paper's "transient steady state" (Sec. 3.1: integrate at constant speed for
 // settle_time, linearize about the final state), give the same eigenvalues for a stable
 // rotor with a small unbalance. The Laval rotor of App. A.1 at 150 Hz (below its onset),
