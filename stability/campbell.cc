@@ -136,7 +136,9 @@ CampbellResult run_campbell(const Linearizer& linearize, const CampbellOptions& 
   return run_campbell([&linearize] { return linearize; }, options);
 }
 
-CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const CampbellOptions& options) {
+namespace {
+
+void validate(const CampbellOptions& options) {
   const int count = static_cast<int>(options.speeds_hz.size());
   if (count < 1) throw std::invalid_argument("run_campbell: speeds_hz is empty; expected >= 1 speed");
   for (int k = 1; k < count; ++k)
@@ -148,14 +150,15 @@ CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const Camp
     throw std::invalid_argument(fmt::format(
         "run_campbell: threads = {}, speed_tolerance = {:g}; expected threads >= 1 and "
         "speed_tolerance > 0", options.threads, options.speed_tolerance));
+}
 
-  CampbellResult out;
-  out.speeds_hz = options.speeds_hz;
-  out.status.resize(count);
-  out.modal.resize(count);
+// Fills out.status and out.modal at every speed, on the worker threads in contiguous chunks
+// in speed order, so that a linearizer can warm start from its last speed.
+void solve_speeds(const LinearizerFactory& make_linearizer, const CampbellOptions& options,
+                  CampbellResult& out) {
+  const int count = static_cast<int>(options.speeds_hz.size());
   std::mutex progress_mutex;
   int done = 0;
-  // Contiguous chunks in speed order, so that a linearizer can warm start from its last speed.
   parallel_chunks(count, options.threads, [&](int begin, int end) {
     if (begin == end) return;
     Linearizer linearize;
@@ -174,18 +177,38 @@ CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const Camp
       }
     }
   });
+}
 
-  // Track over the speeds that succeeded.
-  std::vector<int> good;
-  for (int k = 0; k < count; ++k)
-    if (out.status[k].ok) good.push_back(k);
-  std::vector<double> good_speeds;
-  std::vector<std::vector<Mode>> good_modes;
-  for (int k : good) {
-    good_speeds.push_back(options.speeds_hz[k]);
-    good_modes.push_back(out.modal[k].modes);
+// The speeds that succeeded (index into speeds_hz), their modes, and the modes tracked over them.
+struct GoodSweep {
+  std::vector<int> index;
+  std::vector<double> speeds_hz;
+  std::vector<std::vector<Mode>> modes;
+  TrackedSweep tracked;
+};
+
+GoodSweep track_good_speeds(const CampbellOptions& options, const CampbellResult& out) {
+  GoodSweep g;
+  for (std::size_t k = 0; k < options.speeds_hz.size(); ++k) {
+    if (!out.status[k].ok) continue;
+    g.index.push_back(static_cast<int>(k));
+    g.speeds_hz.push_back(options.speeds_hz[k]);
+    g.modes.push_back(out.modal[k].modes);
   }
-  const TrackedSweep sweep = track_modes(good_speeds, good_modes, options.tracking);
+  g.tracked = track_modes(g.speeds_hz, g.modes, options.tracking);
+  return g;
+}
+
+// Sign changes of Re(lambda) between a mode's appearances (to be refined) and modes that
+// enter the reported set already unstable (not refinable).
+struct SweepCrossings {
+  std::vector<Bracket> brackets;
+  std::vector<Crossing> appeared;
+};
+
+// Fills out.modes (NaN where a mode is absent) and finds the sweep's crossings.
+SweepCrossings fill_tracked_modes(const GoodSweep& g, int count, CampbellResult& out) {
+  const TrackedSweep& sweep = g.tracked;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.modes.resize(sweep.num_ids);
   for (int id = 0; id < sweep.num_ids; ++id) {
@@ -198,15 +221,14 @@ CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const Camp
     t.whirl.assign(count, Whirl::kNone);
     t.label.assign(count, ModeLabel::kNone);
   }
-  // Last appearance of each id (index into good), to find sign changes between appearances.
+  // Last appearance of each id (index into the good speeds), to find sign changes.
   std::vector<int> last(sweep.num_ids, -1);
-  std::vector<Bracket> brackets;
-  std::vector<Crossing> appeared;
-  for (size_t g = 0; g < good.size(); ++g) {
-    const int k = good[g];
-    for (size_t j = 0; j < good_modes[g].size(); ++j) {
-      const Mode& m = good_modes[g][j];
-      const int id = sweep.ids[g][j];
+  SweepCrossings found;
+  for (size_t gi = 0; gi < g.index.size(); ++gi) {
+    const int k = g.index[gi];
+    for (size_t j = 0; j < g.modes[gi].size(); ++j) {
+      const Mode& m = g.modes[gi][j];
+      const int id = sweep.ids[gi][j];
       TrackedMode& t = out.modes[id];
       t.frequency_hz[k] = m.frequency_hz;
       t.real_part[k] = m.real_part;
@@ -214,43 +236,42 @@ CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const Camp
       t.log_decrement[k] = m.log_decrement;
       t.whirl[k] = m.whirl;
       t.label[k] = m.label;
-      if (last[id] < 0 && g > 0 && m.real_part >= 0.0) {
+      if (last[id] < 0 && gi > 0 && m.real_part >= 0.0) {
         // A mode that enters the reported set already unstable has no bracket of its own:
         // the onset lies between the previous speed and this one, at this resolution.
-        Crossing c{good_speeds[g], m.frequency_hz, id, CrossingDirection::kToUnstable, false,
+        Crossing c{g.speeds_hz[gi], m.frequency_hz, id, CrossingDirection::kToUnstable, false,
                    fmt::format("mode {} appears unstable at {:g} Hz (not among the reported modes "
-                               "at {:g} Hz): not refined", id, good_speeds[g], good_speeds[g - 1])};
+                               "at {:g} Hz): not refined", id, g.speeds_hz[gi], g.speeds_hz[gi - 1])};
         c.appeared = true;
         c.label = m.label;
-        appeared.push_back(c);
+        found.appeared.push_back(c);
       }
       if (last[id] >= 0) {
         const int gp = last[id];
         const auto& prev_ids = sweep.ids[gp];
-        const Mode& p = good_modes[gp][std::find(prev_ids.begin(), prev_ids.end(), id) - prev_ids.begin()];
+        const Mode& p = g.modes[gp][std::find(prev_ids.begin(), prev_ids.end(), id) - prev_ids.begin()];
         if ((p.real_part < 0.0) != (m.real_part < 0.0))
-          brackets.push_back({good_speeds[gp], good_speeds[g], p, m, id,
-                              m.real_part < 0.0 ? CrossingDirection::kToStable
-                                                : CrossingDirection::kToUnstable});
+          found.brackets.push_back({g.speeds_hz[gp], g.speeds_hz[gi], p, m, id,
+                                    m.real_part < 0.0 ? CrossingDirection::kToStable
+                                                      : CrossingDirection::kToUnstable});
       }
-      last[id] = static_cast<int>(g);
+      last[id] = static_cast<int>(gi);
     }
   }
-  out.crossings.resize(brackets.size());
-  parallel_for(static_cast<int>(brackets.size()), options.threads,
-               [&](int i) { out.crossings[i] = refine(make_linearizer, brackets[i], options); });
-  out.crossings.insert(out.crossings.end(), appeared.begin(), appeared.end());
-  std::stable_sort(out.crossings.begin(), out.crossings.end(),
-                   [](const Crossing& a, const Crossing& b) { return a.speed_hz < b.speed_hz; });
+  return found;
+}
 
-  if (!good.empty()) {
-    for (size_t j = 0; j < good_modes[0].size(); ++j) {
-      const Mode& m = good_modes[0][j];
+// The onset: the least-frequency mode unstable at the first good speed (below the range),
+// else the first crossing to unstable.
+void find_onset(const GoodSweep& g, CampbellResult& out) {
+  if (!g.index.empty()) {
+    for (size_t j = 0; j < g.modes[0].size(); ++j) {
+      const Mode& m = g.modes[0][j];
       if (m.real_part >= 0.0 && (!out.onset || m.frequency_hz < out.onset->frequency_hz)) {
-        out.onset = Crossing{good_speeds[0], m.frequency_hz, sweep.ids[0][j],
+        out.onset = Crossing{g.speeds_hz[0], m.frequency_hz, g.tracked.ids[0][j],
                              CrossingDirection::kToUnstable, false,
                              fmt::format("mode {} is unstable at the first speed {:g} Hz",
-                                         sweep.ids[0][j], good_speeds[0])};
+                                         g.tracked.ids[0][j], g.speeds_hz[0])};
         out.onset->label = m.label;
         out.onset_below_range = true;
       }
@@ -262,6 +283,28 @@ CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const Camp
         out.onset = c;
         break;
       }
+}
+
+}  // namespace
+
+CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const CampbellOptions& options) {
+  validate(options);
+  const int count = static_cast<int>(options.speeds_hz.size());
+  CampbellResult out;
+  out.speeds_hz = options.speeds_hz;
+  out.status.resize(count);
+  out.modal.resize(count);
+  solve_speeds(make_linearizer, options, out);
+
+  const GoodSweep good = track_good_speeds(options, out);
+  const SweepCrossings found = fill_tracked_modes(good, count, out);
+  out.crossings.resize(found.brackets.size());
+  parallel_for(static_cast<int>(found.brackets.size()), options.threads,
+               [&](int i) { out.crossings[i] = refine(make_linearizer, found.brackets[i], options); });
+  out.crossings.insert(out.crossings.end(), found.appeared.begin(), found.appeared.end());
+  std::stable_sort(out.crossings.begin(), out.crossings.end(),
+                   [](const Crossing& a, const Crossing& b) { return a.speed_hz < b.speed_hz; });
+  find_onset(good, out);
   return out;
 }
 

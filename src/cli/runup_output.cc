@@ -148,12 +148,12 @@ std::vector<double> default_orbit_speeds(const RunupResult& result) {
   return {*lo + (*hi - *lo) / 3.0, *lo + 2.0 * (*hi - *lo) / 3.0};
 }
 
-void write_orbits_and_histories(const CommandContext& context, const Model& model,
-                                const RunupResult& result, const std::vector<double>& speeds_hz,
-                                int revolutions, const std::string& title) {
+namespace {
+
+// Orbits of the first bearing's journal (or ring and shaft-in-ring) at the given speeds.
+void write_orbits(const CommandContext& context, const Model& model, const Recording& r,
+                  const std::vector<double>& speeds_hz, int revolutions, const std::string& title) {
   const auto& dir = context.out();
-  const Recording& r = result.recording;
-  if (model.bearings.empty() || r.num_rows() == 0) return;
   const BearingPlacement& first = model.bearings.front();
   const std::string journal = model.rotor.nodes.at(model.spec.bearings.front().node).label;
   const std::string bearing = first.bearing->name();
@@ -214,8 +214,11 @@ set multiplot layout 1,{} title {}
 )", speeds_hz.size(), gnuplot_quote(title + ": orbits"), panels);
     render_plot(dir, "orbits", body, 550 * static_cast<int>(speeds_hz.size()), 620);
   }
+}
 
-  // Histories: eccentricity ratios and ring speeds over time (decimated for plotting).
+// Eccentricity ratios and ring speeds over time (decimated for plotting).
+void write_histories(const CommandContext& context, const Recording& r, const std::string& title) {
+  const auto& dir = context.out();
   std::vector<std::string> eps, speeds{"speed"};
   for (const Channel& c : r.channels()) {
     if (c.name.ends_with(".eps")) eps.push_back(c.name);
@@ -255,6 +258,17 @@ plot {}
 unset multiplot
 )", gnuplot_quote(title + ": histories"), eps_plot.empty() ? "NaN notitle" : eps_plot, speed_plot);
   render_plot(dir, "histories", body, 1100, 800);
+}
+
+}  // namespace
+
+void write_orbits_and_histories(const CommandContext& context, const Model& model,
+                                const RunupResult& result, const std::vector<double>& speeds_hz,
+                                int revolutions, const std::string& title) {
+  const Recording& r = result.recording;
+  if (model.bearings.empty() || r.num_rows() == 0) return;
+  write_orbits(context, model, r, speeds_hz, revolutions, title);
+  write_histories(context, r, title);
 }
 
 }  // namespace whirl::cli

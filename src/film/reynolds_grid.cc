@@ -107,6 +107,12 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
     amplitude_ = spec.profile->amplitude;
     phase_ = spec.profile->phase;
   }
+  tabulate_angles();
+  cut_arms(spec);
+  classify_nodes();
+}
+
+void ReynoldsGrid::tabulate_angles() {
   cos_n_.resize(n_phi_);
   sin_n_.resize(n_phi_);
   cos_f_.resize(n_phi_);
@@ -126,7 +132,9 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
     cosl_f_[j] = std::cos(lobes_ * pf);
     sinl_f_[j] = std::sin(lobes_ * pf);
   }
+}
 
+void ReynoldsGrid::cut_arms(const FilmSpec& spec) {
   const int n = static_cast<int>(size());
   dirichlet_.assign(n, 0);
   for (auto& a : alpha_) a.assign(n, 1.0);
@@ -186,6 +194,10 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
       if (alpha_[kWest][i] != 1.0) mid_west_[i] = p - 0.5 * dist[kWest];
     }
   }
+}
+
+void ReynoldsGrid::classify_nodes() {
+  const int n = static_cast<int>(size());
   for (auto& a : arm_scale_) a.assign(n, 1.0);
   for (int i = 0; i < n; ++i) {
     if (dirichlet_[i]) {

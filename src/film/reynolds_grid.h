@@ -166,6 +166,11 @@ class ReynoldsGrid {
   // Dirichlet point, zone nodes); assemble() uses it for irregular_nodes_ only.
   void assemble_node(int i, int j, const FilmKinematics& k, const ReynoldsColumns& c,
                      ReynoldsStencil& s) const;
+  // The constructor's steps: the trigonometry of the nodes and faces; the arms of every
+  // node cut by the supply zones and ended by the axial ends; the nodes' classes.
+  void tabulate_angles();
+  void cut_arms(const FilmSpec& spec);
+  void classify_nodes();
 
   const FilmGeometry& geometry_;
   int n_phi_, n_x_;
