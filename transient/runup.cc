@@ -108,16 +108,13 @@ class SampleLoop {
   void run(double settle) {
     const double dt_out = 1.0 / spec_.sample_rate;
     bool running = ida_.start(settle > 0.0 ? 0.0 : dt_out);
-    if (running && settle > 0.0) {
-      report_progress(ida_.time());
-      running = ida_.advance(0.0);
-    }
+    if (running && settle > 0.0) running = settle_until_zero(dt_out);
     const long samples = static_cast<long>(std::floor(spec_.duration * spec_.sample_rate + 1e-9)) + 1;
     for (long k = 0; running && k < samples; ++k) {
       const double tout = std::min(k * dt_out, spec_.duration);
       if (!ida_.advance(tout) || !record(tout)) break;
       report_progress(tout);
-      if (options_.stop && options_.stop->load()) {
+      if (stop_requested()) {
         if (k + 1 < samples) {
           result_.status = RunupStatus::kInterrupted;
           result_.message =
@@ -144,6 +141,23 @@ class SampleLoop {
     result_.recording.append(row_);
     return true;
   }
+
+  // Settling from t0 < 0 to 0 in steps of the sample spacing, so that progress shows and a
+  // stop request ends it (IDA's own steps are the same as in one call). False when stopped.
+  bool settle_until_zero(double dt_out) {
+    while (ida_.time() < 0.0) {
+      report_progress(ida_.time());
+      if (stop_requested()) {
+        result_.status = RunupStatus::kInterrupted;
+        result_.message = fmt::format("interrupted while settling at t = {:.6g} s", ida_.time());
+        return false;
+      }
+      if (!ida_.advance(std::min(ida_.time() + dt_out, 0.0))) return false;
+    }
+    return true;
+  }
+
+  bool stop_requested() const { return options_.stop && options_.stop->load(); }
 
   void report_progress(double time) {
     if (time < next_progress_ && time < spec_.duration) return;

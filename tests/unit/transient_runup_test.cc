@@ -201,6 +201,30 @@ TEST(Runup, InterruptedRunKeepsAValidCsvAndItsStatus) {
   std::filesystem::remove_all(dir);
 }
 
+// A stop request during the settling from rest ends the run there (a turbocharger settles
+// for tens of seconds of wall time), with nothing recorded.
+TEST(Runup, StopDuringSettlingEndsTheRun) {
+  const Model model = laval();
+  std::atomic<bool> stop{false};
+  RunupOptions o = test::quiet();
+  o.settle_time = 1.0;
+  o.stop = &stop;
+  o.progress_interval = 0.01;
+  double stopped_at = 0.0;
+  o.progress = [&](const RunupProgress& p) {
+    if (p.time > -0.9 && !stop) {
+      stop = true;
+      stopped_at = p.time;
+    }
+  };
+  const RunupResult r = run_runup(model, o);
+  EXPECT_EQ(r.status, RunupStatus::kInterrupted);
+  EXPECT_NE(r.message.find("settling"), std::string::npos) << r.message;
+  EXPECT_LT(stopped_at, -0.8);
+  EXPECT_LT(r.end_time, -0.8);
+  EXPECT_EQ(r.recording.num_rows(), 0u);
+}
+
 TEST(Runup, DenseAndKluSolversAgree) {
   const Model model = laval({"runup.rtol=1e-9", "runup.atol=1e-13"});
   RunupOptions o = test::quiet();
