@@ -296,12 +296,9 @@ TEST(Runup, MasslessJournalsInOilWhipNeedAFewFilmEvaluationsPerResidual) {
 }
 
 // The same limit in short films below the onset, where the force balance is nonlinear and
-// solved iteratively (unlike the linear bearings above), so the DAE's journals are only as
-// good as the balance's solutions. 1e-4 kg moves the orbit by 2.4e-10 m (1e-5 kg: IDA's
-// consistent start fails on the stiff journal-film mode), and the extrapolation is to meet
-// the DAE a hundred times closer; the tight tolerances keep the integration's own errors
-// below that (4.9e-13 m here, 6e-13 m with the balance at 1e-2 of IDA's tolerance; 7e-12 m
-// at rtol 1e-9, atol 1e-13, with or without massless_start() and the rate test).
+// solved iteratively, so the DAE's journals are only as good as the balance's solutions.
+// 1e-4 kg is the lightest journal IDA's consistent start handles on the stiff journal-film
+// mode; the tight tolerances keep the integration's own errors far below the mass's effect.
 TEST(Runup, MasslessFilmJournalsAreTheLimitOfLightJournals) {
   const Model model = laval_in_films({50.0, 150.0, 0.05, 0.25, 0.3, 5000.0, "rtol = 1e-10\natol = 1e-14\n"});
   const MasslessLimit limit = massless_limit(model, 1e-4);
