@@ -154,6 +154,7 @@ class SampleLoop {
       }
       if (!ida_.advance(std::min(ida_.time() + dt_out, 0.0))) return false;
     }
+    next_progress_ = 0.0;  // the run's reports start at t = 0, as without settling
     return true;
   }
 
