@@ -8,21 +8,16 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rotor/sparse_triplets.h"
+
 namespace whirl {
 namespace {
-
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
-void add_matrix(Triplets& t, const SparseMatrix& a) {
-  for (int j = 0; j < a.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(a, j); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
-}
 
 // The rotor stiffness without its springs to ground (RotorSpec::springs with one end kGround,
 // assembled isotropically on y and z by rotor_assembly.cc): beams and springs between nodes.
 SparseMatrix strain_stiffness(const Model& model, int n) {
   Triplets t;
-  add_matrix(t, model.rotor.stiffness);
+  append_triplets(t, model.rotor.stiffness);
   for (const SpringSpec& spring : model.spec.rotor.springs) {
     if ((spring.node_a == kGround) == (spring.node_b == kGround)) continue;
     const int node = spring.node_a == kGround ? spring.node_b : spring.node_a;
@@ -49,10 +44,10 @@ LinearSystem linearize(const Model& model, const ModelState& state, ModelWorkspa
 
   const double omega = state.shaft_speed;
   Triplets m, c, k;
-  add_matrix(m, model.mass);
-  add_matrix(c, model.damping);
-  add_matrix(c, omega * model.gyroscopic);
-  add_matrix(k, model.stiffness);
+  append_triplets(m, model.mass);
+  append_triplets(c, model.damping);
+  append_triplets(c, omega * model.gyroscopic);
+  append_triplets(k, model.stiffness);
   for (int r = 0; r < nr; ++r) m.emplace_back(np + r, np + r, model.ring_inertia(r));
 
   for (size_t b = 0; b < model.bearings.size(); ++b) {

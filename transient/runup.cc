@@ -32,15 +32,6 @@ void validate(const RunupSpec& spec, const RunupOptions& o) {
           fmt::format("run-up progress_interval = {} s; expected > 0", o.progress_interval));
 }
 
-void validate_state(const Model& model, const ModelState& s) {
-  if (s.q.size() != model.num_positions || s.v.size() != model.num_positions ||
-      s.ring_speed.size() != model.num_rings || s.ring_angle.size() != model.num_rings)
-    throw std::invalid_argument(fmt::format(
-        "run-up initial state: sizes q {}, v {}, ring speeds {}, ring angles {}; expected {} "
-        "positions and {} rings", s.q.size(), s.v.size(), s.ring_speed.size(), s.ring_angle.size(),
-        model.num_positions, model.num_rings));
-}
-
 double settle_time(const RunupOptions& options) {
   return options.settle_time >= 0.0 ? options.settle_time
          : options.initial_state   ? 0.0
@@ -202,7 +193,7 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
   validate(spec, options);
   const SpeedProfile profile(spec);
   const ModelState initial = options.initial_state.value_or(model.rest_state());
-  validate_state(model, initial);
+  check_state_sizes(model, initial, "run-up initial state");
   const double settle = settle_time(options), t0 = -settle;
 
   RunupResult result;

@@ -6,18 +6,11 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "rotor/sparse_triplets.h"
 #include "transient/recoverable_step_error.h"
 
 namespace whirl {
 namespace {
-
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
-// m's entries appended to t, shifted by (row0, col0); value 0 puts only the pattern.
-void add_triplets(Triplets& t, const SparseMatrix& m, int row0, int col0) {
-  for (int c = 0; c < m.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(m, c); it; ++it) t.emplace_back(row0 + it.row(), col0 + it.col(), it.value());
-}
 
 // The structural parts: constant (K, D, -1 of q' - v and theta' - w), times cj (I, M,
 // J_R) and times Omega (G).
@@ -31,10 +24,10 @@ StructuralParts structural_parts(const ReducedDae& dae) {
     s.mass_like.emplace_back(dae.position_index(k), dae.position_index(k), 1.0);
     s.constant.emplace_back(dae.position_index(k), dae.velocity_index(k), -1.0);
   }
-  add_triplets(s.constant, dae.stiffness(), dae.velocity_index(0), dae.position_index(0));
-  add_triplets(s.constant, dae.damping(), dae.velocity_index(0), dae.velocity_index(0));
-  add_triplets(s.mass_like, dae.mass(), dae.velocity_index(0), dae.velocity_index(0));
-  add_triplets(s.gyroscopic, dae.gyroscopic(), dae.velocity_index(0), dae.velocity_index(0));
+  append_triplets(s.constant, dae.stiffness(), dae.velocity_index(0), dae.position_index(0));
+  append_triplets(s.constant, dae.damping(), dae.velocity_index(0), dae.velocity_index(0));
+  append_triplets(s.mass_like, dae.mass(), dae.velocity_index(0), dae.velocity_index(0));
+  append_triplets(s.gyroscopic, dae.gyroscopic(), dae.velocity_index(0), dae.velocity_index(0));
   for (int r = 0; r < dae.num_rings(); ++r) {
     s.mass_like.emplace_back(dae.ring_speed_index(r), dae.ring_speed_index(r), dae.model().ring_inertia(r));
     s.mass_like.emplace_back(dae.ring_angle_index(r), dae.ring_angle_index(r), 1.0);
