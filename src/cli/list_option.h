@@ -4,11 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "io/input_error.h"
+
 namespace whirl::cli {
 
-// The longest list an option may give: far more than any sweep needs, and small enough that
-// a mistyped count ("50:2000:1000000000") is refused instead of exhausting the memory.
-inline constexpr int kMaxListLength = 100000;
+// The longest list an option may give is whirl::kMaxListLength (io/input_error.h), the
+// case reader's bound too.
 
 // Throws InputError naming the option and the text when it is neither form, a value is not
 // finite, or the list is longer than kMaxListLength.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "io/case_parts.h"
+#include "io/input_error.h"
 
 namespace whirl::case_io {
 
@@ -13,7 +14,7 @@ void read_campbell(Section s, CampbellSpec& c) {
       Section r(ctx, *t, s.key_path("speeds"));
       const auto from = r.quantity("from", QuantityKind::kSpeed, kPositive, true);
       const auto to = r.quantity("to", QuantityKind::kSpeed, kPositive, true);
-      const auto count = r.integer("count", 1, true);
+      const auto count = r.integer("count", 1, true, kMaxListLength);
       if (from && to && !(*to > *from)) {
         ctx.add(*r.get("to"),
                  fmt::format("{} = {} Hz; expected > from ({} Hz)", r.key_path("to"),
@@ -26,7 +27,11 @@ void read_campbell(Section s, CampbellSpec& c) {
       r.finish();
     } else if (const auto* a = ctx.array(*n, s.key_path("speeds"), 0,
                                           "{from, to, count} or a list of speeds")) {
-      for (std::size_t i = 0; i < a->size(); ++i) {
+      if (a->size() > static_cast<std::size_t>(kMaxListLength)) {
+        ctx.add(*n, fmt::format("{} = [{} speeds]; expected at most {} speeds",
+                                s.key_path("speeds"), a->size(), kMaxListLength));
+      }
+      for (std::size_t i = 0; i < a->size() && i < static_cast<std::size_t>(kMaxListLength); ++i) {
         const Check increasing = c.speeds_hz.empty() ? kPositive : above(c.speeds_hz.back());
         if (auto v = ctx.quantity((*a)[i], fmt::format("{}[{}]", s.key_path("speeds"), i),
                                    QuantityKind::kSpeed, increasing)) {

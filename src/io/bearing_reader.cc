@@ -18,6 +18,14 @@ constexpr double kPi = std::numbers::pi;
 // (docs/numerics.md, "Film grid bound").
 constexpr long long kMaxFilmNodes = 1LL << 20;
 constexpr int kFilmBytesPerNode = 260;
+// Radial clearance c of a film: 1e-5 R < c < R. Journal bearings have c/R near 1e-3; a
+// thin film needs c < R, and c = 1e-200 m made the film's matrices singular (issue 16 F4).
+constexpr double kMinRelativeClearance = 1e-5;
+std::string clearance_reason(double radius) {
+  return fmt::format("a radial clearance between 1e-5 R and R (R = {} m), the range of thin "
+                     "films (journal bearings have c/R near 1e-3)",
+                     format_number(radius));
+}
 
 // The tables inside a bearing: films with their grids, profiles and supply zones, and
 // the linear bearing's matrices.
@@ -68,24 +76,38 @@ class BearingParts {
     film.profile = profile;
   }
 
+  // The radial clearance c from clearance or relative_clearance (c/R): > 0, then within
+  // 1e-5 R < c < R if the radius is known (the second check reports the interval and why).
+  std::optional<double> read_clearance(Section& s, std::optional<double> radius) {
+    const bool relative = s.has("relative_clearance");
+    if (relative && s.has("clearance")) {
+      s.bad(*s.get("relative_clearance"), "relative_clearance",
+            "either clearance or relative_clearance, not both");
+      s.get("clearance");
+      return std::nullopt;
+    }
+    if (!relative && !s.has("clearance")) {
+      s.missing("clearance", "a length > 0 (or relative_clearance = c/R)");
+      return std::nullopt;
+    }
+    const std::string key = relative ? "relative_clearance" : "clearance";
+    const QuantityKind kind = relative ? QuantityKind::kDimensionless : QuantityKind::kLength;
+    const auto value = s.quantity(key, kind, kPositive, true);
+    if (!value || !radius) return std::nullopt;
+    const double scale = relative ? 1.0 : *radius;
+    const Check range{kMinRelativeClearance * scale, scale, true, true};
+    if (!range.ok(*value)) {
+      return ctx_.quantity(*s.get(key), s.key_path(key), kind, range, false,
+                           clearance_reason(*radius));
+    }
+    return relative ? *value * *radius : *value;
+  }
+
   std::optional<FilmSpec> read_film(Section s) {
     FilmSpec film;
     const auto radius = s.quantity("radius", QuantityKind::kLength, kPositive, true);
     const auto length = s.quantity("length", QuantityKind::kLength, kPositive, true);
-    std::optional<double> clearance;
-    if (s.has("clearance") && s.has("relative_clearance")) {
-      s.bad(*s.get("relative_clearance"), "relative_clearance",
-            "either clearance or relative_clearance, not both");
-      s.get("clearance");
-    } else if (s.has("relative_clearance")) {
-      const auto rel =
-          s.quantity("relative_clearance", QuantityKind::kDimensionless, kPositive, true);
-      if (rel && radius) clearance = *rel * *radius;
-    } else if (s.has("clearance")) {
-      clearance = s.quantity("clearance", QuantityKind::kLength, kPositive, true);
-    } else {
-      s.missing("clearance", "a length > 0 (or relative_clearance = c/R)");
-    }
+    const auto clearance = read_clearance(s, radius);
     const auto viscosity = s.quantity("viscosity", QuantityKind::kViscosity, kPositive, true);
     film.model = s.choice<FilmModelKind>("model",
                                          {{"short", FilmModelKind::kShort},

@@ -108,7 +108,8 @@ std::string Context::where(const toml::node& n) const {
 }
 
 std::optional<double> Context::quantity(const toml::node& n, const std::string& name,
-                                        QuantityKind kind, const Check& check, bool degrees) {
+                                        QuantityKind kind, const Check& check, bool degrees,
+                                        std::string_view why) {
   double v = 0.0;
   bool plain = true;
   if (const auto* i = n.as_integer()) {
@@ -136,7 +137,8 @@ std::optional<double> Context::quantity(const toml::node& n, const std::string& 
     std::string value =
         unit.empty() ? format_number(v) : fmt::format("{} {}", format_number(v), unit);
     if (n.is_string()) value += fmt::format(" ({})", show(n));
-    add(n, fmt::format("{} = {}; expected {}", name, value, check.text(kind)));
+    add(n, fmt::format("{} = {}; expected {}{}{}", name, value, check.text(kind),
+                       why.empty() ? "" : ": ", why));
     return std::nullopt;
   }
   return v;

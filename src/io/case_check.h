@@ -74,9 +74,11 @@ class Context {
   const std::vector<std::string>& problems() const { return problems_; }
   const std::vector<std::string>& notes() const { return notes_; }
 
-  // A quantity from a number (SI, or degrees if degrees) or a "value unit" string.
+  // A quantity from a number (SI, or degrees if degrees) or a "value unit" string. why, if
+  // given, follows the interval in the message: what the interval is and why it is the bound.
   std::optional<double> quantity(const toml::node& n, const std::string& name, QuantityKind kind,
-                                 const Check& check, bool degrees = false);
+                                 const Check& check, bool degrees = false,
+                                 std::string_view why = {});
   std::optional<int> integer(const toml::node& n, const std::string& name, int min,
                              int max = 1000000);
   // An array of exactly count elements (count 0: any non-empty array), or nullptr.

@@ -10,7 +10,7 @@
 
 #include <regex>
 
-#include "cli/cli_test_support.h"
+#include "support/cli_run.h"
 
 namespace whirl::test {
 namespace {
@@ -149,13 +149,12 @@ TEST(CliFault, MassWhoseWeightOverflowsIsNamed) {
 }
 
 // F4: a clearance whose film thickness underflows (h^3 = 0) ended in exit 4 ("KLU singular
-// matrix"). Bad input (exit 2) if the reader bounds the clearance, else numerical trouble
-// (exit 3) that names the film's state; never an internal error.
-TEST(CliFault, VanishingClearanceIsNotAnInternalError) {
+// matrix"). The reader bounds every film's clearance by its radius: exit 2 at the --set.
+TEST(CliFault, VanishingClearanceIsRefusedAtTheOverride) {
   const CliRun run = run_whirl("modes " + turbocharger() + " --speed 400 --set bearings.0.outer.clearance=1e-200");
-  EXPECT_TRUE(run.exit_code == 2 || run.exit_code == 3) << run.exit_code << "\n" << run.err;
-  EXPECT_TRUE(contains(run.err, "clearance")) << run.err;
-  EXPECT_TRUE(contains(run.err, "1e-200")) << run.err;
+  expect_refused(run, {"--set bearings.0.outer.clearance=1e-200", "bearings[0].outer.clearance = 1e-200 m",
+                       "between 1e-5 R and R (R = 0.0065 m)"});
+  EXPECT_FALSE(contains(run.err, "KLU")) << run.err;
 }
 
 // F8: verify without [runup] names the table and the file before the Campbell sweep.

@@ -765,6 +765,64 @@ TEST(CaseReader, FilmGridIsBoundedByMemory) {
   EXPECT_EQ(c.bearings[0].film.n_phi * c.bearings[0].film.n_x, 1 << 20);
 }
 
+// F4: clearance = 1e-200 m made the film's matrices singular (exit 3 deep in a solve). Every
+// film's clearance is bounded by its radius R, 1e-5 R < c < R, with the reason, at its place.
+TEST(CaseReader, FilmClearanceIsBoundedByTheRadius) {
+  const std::string reason =
+      "a radial clearance between 1e-5 R and R (R = 0.009 m), the range of thin films (journal "
+      "bearings have c/R near 1e-3)";
+  expect_one_problem(problems_of(replaced(kSmall, "clearance = \"32 um\"", "clearance = 1e-200")),
+                     "case.toml:20:13: bearings[0].film.clearance = 1e-200 m; expected in (9e-08, "
+                     "0.009) m: " + reason);
+  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearance=9 mm"}),
+                     "--set bearings.0.film.clearance=9 mm: bearings[0].film.clearance = 0.009 m "
+                     "(\"9 mm\"); expected in (9e-08, 0.009) m: " + reason);
+  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearance=89 nm"}),
+                     "--set bearings.0.film.clearance=89 nm: bearings[0].film.clearance = 8.9e-08 m");
+  // Just inside the bounds.
+  EXPECT_SI(read_case_string(kSmall, "case.toml", {"bearings.0.film.clearance=91 nm"})
+                .bearings[0].film.clearance, 91e-9);
+  EXPECT_SI(read_case_string(kSmall, "case.toml", {"bearings.0.film.clearance=8.99 mm"})
+                .bearings[0].film.clearance, 8.99e-3);
+  // relative_clearance = c/R in (1e-5, 1).
+  const auto relative = [](const std::string& value) {
+    return replaced(kSmall, "clearance = \"32 um\"", "relative_clearance = " + value);
+  };
+  expect_one_problem(problems_of(relative("9e-6")),
+                     "case.toml:20:22: bearings[0].film.relative_clearance = 9e-06; expected in "
+                     "(1e-05, 1): " + reason);
+  expect_one_problem(problems_of(relative("1.0")),
+                     "case.toml:20:22: bearings[0].film.relative_clearance = 1; expected in (1e-05, 1)");
+  EXPECT_SI(read_case_string(relative("2e-5"), "case.toml").bearings[0].film.clearance, 1.8e-7);
+  // Both films of a floating ring, each against its own radius.
+  expect_one_problem(problems_of(kShaft, {"bearings.0.inner.clearance=1e-200"}),
+                     "--set bearings.0.inner.clearance=1e-200: bearings[0].inner.clearance = "
+                     "1e-200 m; expected in (3.75e-08, 0.00375) m: a radial clearance");
+  expect_one_problem(problems_of(kShaft, {"bearings.0.outer.clearance=6 mm"}),
+                     "--set bearings.0.outer.clearance=6 mm: bearings[0].outer.clearance = 0.006 m "
+                     "(\"6 mm\"); expected in (6e-08, 0.006) m: a radial clearance", "(R = 0.006 m)");
+}
+
+// The count of a [campbell].speeds range has the command line's bound (--speeds), kMaxListLength.
+TEST(CaseReader, CampbellSpeedCountHasTheCommandLineBound) {
+  const std::string campbell = kSmall + "[campbell]\nspeeds = {from = 10, to = 100, count = ";
+  EXPECT_EQ(kMaxListLength, 100000);
+  const CaseSpec c = read_case_string(campbell + "100000}\n", "case.toml");
+  ASSERT_EQ(c.campbell.speeds_hz.size(), 100000u);
+  EXPECT_EQ(c.campbell.speeds_hz.back(), 100.0);
+  expect_one_problem(problems_of(campbell + "100001}\n"),
+                     "case.toml:23:40: campbell.speeds.count = 100001; expected an integer <= 100000");
+  expect_one_problem(problems_of(kSmall, {"campbell.speeds={from=10,to=100,count=1000000}"}),
+                     "--set campbell.speeds={from=10,to=100,count=1000000}: campbell.speeds.count = "
+                     "1000000; expected an integer <= 100000");
+  // A list of speeds, likewise.
+  std::string list = kSmall + "[campbell]\nspeeds = [1";
+  for (int i = 2; i <= 100001; ++i) list.append(",").append(std::to_string(i));
+  expect_one_problem(problems_of(list + "]\n"),
+                     "case.toml:23:10: campbell.speeds = [100001 speeds]; expected at most 100000 "
+                     "speeds");
+}
+
 // Channel names are known from the nodes and bearings: a typo is refused before any run.
 TEST(CaseReader, UnknownChannelsAreRefused) {
   const std::string runup = kSmall + "[runup]\nspeed_start = 1\nspeed_end = 2\nduration = 1\n";
