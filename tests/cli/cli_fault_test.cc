@@ -123,10 +123,24 @@ TEST(CliFault, UnwritableRunupSeriesAndScreenJournalAreRefused) {
                                     "screen_designs.jsonl");
 }
 
-// F5: a count that cannot fit.
+// F5: a count that cannot fit. The bound (kMaxListLength) is the case file's too.
 TEST(CliFault, HugeSpeedCountIsRefused) {
   expect_refused(run_whirl("campbell " + jeffcott() + " --speeds 50:2000:1000000000"), {"--speeds", "COUNT"});
   expect_refused(run_whirl("campbell " + jeffcott() + " --speeds 50:2000:1e30"), {"--speeds", "COUNT"});
+  expect_refused(run_whirl("campbell " + jeffcott() + " --speeds 50:2000:100001"),
+                 {"--speeds = '50:2000:100001'", "a COUNT from 1 to 100000"});
+  expect_refused(run_whirl("check " + jeffcott() + " --set 'campbell.speeds={from=50,to=2000,count=100001}'"),
+                 {"--set campbell.speeds=", "campbell.speeds.count = 100001; expected an integer <= 100000"});
+}
+
+// The bound itself runs: 100000 speeds of the Jeffcott rotor take ~2 s and ~0.2 GB.
+TEST(CliFault, SpeedCountAtTheBoundRuns) {
+  const CliRun run = run_whirl("campbell " + jeffcott() + " --quiet --json --speeds 50:2000:100000");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  ASSERT_EQ(summary.at("speeds_hz").size(), 100000u);
+  EXPECT_EQ(summary.at("speeds_hz").back().get<double>(), 2000.0);
+  EXPECT_TRUE(summary.at("failures").empty()) << summary.at("failures");
 }
 
 // F10: speeds must be finite, > 0 and increasing, as [campbell].speeds in a case file.
