@@ -102,9 +102,14 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
     return out;
   }
   double previous = std::numeric_limits<double>::infinity();
+  std::optional<double> accuracy;  // film_accuracy() at the current x, once it was needed
+  const auto accuracy_here = [&] {
+    if (!accuracy) accuracy = film_accuracy(p, x, *r);
+    return *accuracy;
+  };
   const auto at_accuracy = [&](double norm) {
     if (norm > kAccuracyLimit) return false;
-    out.accuracy = film_accuracy(p, x, *r);
+    out.accuracy = accuracy_here();
     return norm <= out.accuracy;
   };
   for (int it = 0;; ++it) {
@@ -136,6 +141,7 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
       if (rt && rt->r.norm() < (1.0 - 1e-4 * lambda) * norm) {
         x = trial;
         r = rt;
+        accuracy.reset();
         accepted = true;
       }
     }
@@ -143,7 +149,7 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
       out.iterations = it + 1;
       out.converged = at_accuracy(norm);
       if (out.converged) return out;
-      if (out.accuracy == 0.0) out.accuracy = film_accuracy(p, x, *r);
+      out.accuracy = accuracy_here();
       out.reason =
           norm <= out.accuracy
               ? fmt::format("the film resolves its force only to {:.3g} of the load here, above "
