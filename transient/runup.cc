@@ -15,6 +15,7 @@
 #include "transient/ida_session.h"
 #include "transient/runup_problem.h"
 #include "transient/speed_profile.h"
+#include "units/rotation.h"
 
 namespace whirl {
 namespace {
@@ -134,7 +135,8 @@ class SampleLoop {
   }
 
   // Settling from t0 < 0 to 0 in steps of the sample spacing, so that progress shows and a
-  // stop request ends it (IDA's own steps are the same as in one call). False when stopped.
+  // stop request ends it. IDA's first step scales with the first target, so the settling
+  // path differs from one call to 0 within the tolerances. False when stopped.
   bool settle_until_zero(double dt_out) {
     while (ida_.time() < 0.0) {
       report_progress(ida_.time());

@@ -4,11 +4,9 @@
 // Before t = 0 the speed is held at its value at t = 0 (used for settling).
 #pragma once
 
-#include <numbers>
 #include <vector>
 
 #include "io/case_spec.h"
-#include "units/rotation.h"
 
 namespace whirl {
 

@@ -128,7 +128,7 @@ class ReynoldsGrid {
 
   int n_phi() const { return n_phi_; }
   int n_x() const { return n_x_; }
-  // Number of nodes; in size_t, as n_phi * n_x overflows int on grids a case can name.
+  // Number of nodes; in size_t so that the constructor can refuse a grid whose count overflows int.
   std::size_t size() const { return static_cast<std::size_t>(n_phi_) * static_cast<std::size_t>(n_x_); }
   bool is_gap_grid() const { return gap_; }
   // dxi: the node spacing of the uniform grid, the mean spacing of the gap grid.
