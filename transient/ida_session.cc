@@ -127,6 +127,7 @@ void IdaSession::create_linear_solver(bool sparse) {
 }
 
 const double* IdaSession::y() const { return N_VGetArrayPointer(handles_.y); }
+const double* IdaSession::yp() const { return N_VGetArrayPointer(handles_.yp); }
 
 bool IdaSession::fail(int flag, const char* call) {
   failure_ = IdaFailure{flag, call};

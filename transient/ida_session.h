@@ -65,6 +65,7 @@ class IdaSession {
 
   double time() const { return time_; }
   const double* y() const;
+  const double* yp() const;  // y' at time()
   long steps() const;  // over all segments so far
   // IDA's counters summed over the segments added to statistics; its last order and step.
   void add_statistics(RunupStatistics& statistics) const;

@@ -17,5 +17,6 @@ void add_campbell_command(CLI::App& app, CommandAction& action);
 void add_runup_command(CLI::App& app, CommandAction& action);
 void add_verify_command(CLI::App& app, CommandAction& action);
 void add_screen_command(CLI::App& app, CommandAction& action);
+void add_cycles_command(CLI::App& app, CommandAction& action);
 
 }  // namespace whirl::cli

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add_runup_command(app, action);
   add_verify_command(app, action);
   add_screen_command(app, action);
+  add_cycles_command(app, action);
   if (const auto unknown = unknown_command_word(app, argc, argv)) {
     fmt::print(stderr, "{}\n", *unknown);
     return kBadInput;

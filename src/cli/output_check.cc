@@ -65,6 +65,10 @@ std::vector<std::string> output_files(const std::string& command) {
     append(campbell_files());
     append(runup_files());
     add_plot(f, "verify");
+  } else if (command == "cycles") {
+    append({"cycles.csv", "hopf_branches.csv", "bifurcation_stable.dat", "bifurcation_unstable.dat",
+            "bifurcation_equilibrium.dat"});
+    add_plot(f, "bifurcation");
   } else if (command == "screen") {
     append({"screen.csv", "screen_designs.jsonl", "screen.lock", "screen_map.dat", "screen_damping.dat"});
     add_plot(f, "screen_map");

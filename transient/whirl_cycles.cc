@@ -1,0 +1,274 @@
+// Whirl limit cycles, their stability and the Hopf branches; see whirl_cycles.h.
+#include "transient/whirl_cycles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <numbers>
+
+#include "stability/linearize.h"
+#include "stability/operating_point.h"
+
+namespace whirl {
+namespace {
+
+// The Poincaré section of a settled trajectory: downward zero crossings of the velocity of
+// the massed DOF whose position swings most (maxima of that position).
+struct SectionReturns {
+  int dof = -1;
+  std::vector<double> times, positions;  // at each return
+  double range = 0.0;                    // max - min of the DOF's position over the window, m
+  int sample = -1;                       // the sample just before the last return
+};
+
+SectionReturns section_returns(const RotorCycleFlow& flow, const Model& model, const std::vector<ModelState>& states,
+                               double dt) {
+  SectionReturns best;
+  for (int dof = 0; dof < model.num_positions; ++dof) {
+    if (flow.velocity_component(dof) < 0 || flow.position_component(dof) < 0) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const ModelState& s : states) lo = std::min(lo, s.q(dof)), hi = std::max(hi, s.q(dof));
+    if (hi - lo <= best.range) continue;
+    best = SectionReturns{dof, {}, {}, hi - lo, -1};
+    for (std::size_t i = 0; i + 1 < states.size(); ++i) {
+      const double v0 = states[i].v(dof), v1 = states[i + 1].v(dof);
+      if (!(v0 > 0.0 && v1 <= 0.0)) continue;
+      const double a = v0 / (v0 - v1);
+      best.times.push_back((i + a) * dt);
+      best.positions.push_back((1 - a) * states[i].q(dof) + a * states[i + 1].q(dof));
+      best.sample = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+std::vector<FilmEccentricity> max_eccentricities(const Model& model, const std::vector<ModelState>& states) {
+  std::vector<FilmEccentricity> out;
+  for (const BearingPlacement& p : model.bearings) {
+    const std::vector<double> c = p.bearing->clearances();
+    if (c.empty()) continue;
+    const std::string name = p.bearing->name();
+    const bool ring = p.bearing->has_ring();
+    double inner = 0.0, outer = 0.0;
+    for (const ModelState& s : states) {
+      const BearingInput in = bearing_input(p, s);
+      const Eigen::Vector2d journal = in.position.head<2>();
+      if (!ring) {
+        inner = std::max(inner, journal.norm() / c[0]);
+        continue;
+      }
+      const Eigen::Vector2d ring_pos = in.position.segment<2>(2);
+      inner = std::max(inner, (journal - ring_pos).norm() / c[0]);
+      outer = std::max(outer, ring_pos.norm() / c[1]);
+    }
+    if (ring) {
+      out.push_back({name + ".inner", inner});
+      out.push_back({name + ".outer", outer});
+    } else {
+      out.push_back({name, inner});
+    }
+  }
+  return out;
+}
+
+// The position range of the orbit over its massed DOFs, as a fraction of the clearance.
+double orbit_amplitude(const RotorCycleFlow& flow, const Model& model, const std::vector<ModelState>& states) {
+  double largest = 0.0;
+  for (int dof = 0; dof < model.num_positions; ++dof) {
+    if (flow.position_component(dof) < 0) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const ModelState& s : states) lo = std::min(lo, s.q(dof)), hi = std::max(hi, s.q(dof));
+    largest = std::max(largest, hi - lo);
+  }
+  return largest / flow.clearance();
+}
+
+}  // namespace
+
+WhirlCycle cycle_from_orbit(RotorCycleFlow& flow, const PeriodicOrbit& orbit, int phase_component,
+                            const CycleOptions& options) {
+  const Model& model = flow.model();
+  WhirlCycle c;
+  c.speed_hz = flow.parameter();
+  c.phase_component = phase_component;
+  c.newton_iterations = orbit.iterations;
+  c.x0 = orbit.x0;
+  c.period_s = orbit.period;
+  c.whirl_frequency_hz = 1.0 / orbit.period;
+  const std::vector<ModelState> states = flow.trajectory(orbit.x0, orbit.period, options.samples_per_period);
+  if (orbit_amplitude(flow, model, states) < options.min_amplitude) {
+    c.status = CycleStatus::kNone;
+    c.message = "the shooting converged onto the equilibrium";
+    return c;
+  }
+  c.status = CycleStatus::kConverged;
+  c.max_eps = max_eccentricities(model, states);
+  c.floquet = floquet_multipliers(orbit.monodromy, orbit.period);
+  c.stable = c.floquet.stable;
+  return c;
+}
+
+namespace {
+
+ShootingSpec phase_condition(int velocity_component) { return {{{velocity_component, 0.0}}, false}; }
+
+// The cycle from a settle from rest: period and start point from the settle's tail.
+WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const CycleOptions& options) {
+  WhirlCycle c;
+  c.speed_hz = flow.parameter();
+  const double revolution = 1.0 / c.speed_hz;
+  const double settle = options.settle_revolutions * revolution, window = options.window_revolutions * revolution;
+  ModelState rest = model.rest_state();
+  rest.shaft_speed = c.speed_hz * 2.0 * std::numbers::pi;
+  const std::vector<ModelState> settled = flow.trajectory(flow.reduce(rest), settle, 1);
+  const int samples = static_cast<int>(options.window_revolutions * options.samples_per_revolution);
+  const std::vector<ModelState> tail = flow.trajectory(flow.reduce(settled.back()), window, samples);
+  const SectionReturns r = section_returns(flow, model, tail, window / samples);
+  if (r.dof < 0 || r.range < options.min_amplitude * flow.clearance() || r.times.size() < 3) {
+    c.status = CycleStatus::kNone;
+    c.message = fmt::format("the settle from rest decays to the equilibrium (position range {:.3g} of the clearance)",
+                            r.range / flow.clearance());
+    return c;
+  }
+  const std::size_t n = r.times.size();
+  const double period = (r.times[n - 1] - r.times[n - 3]) / 2.0;
+  Eigen::VectorXd x0 = flow.reduce(tail[r.sample]);
+  const int phase = flow.velocity_component(r.dof);
+  const PeriodicOrbit orbit = shoot_periodic_orbit(flow, x0, period, phase_condition(phase), options.shooting);
+  if (orbit.status == ShootingStatus::kConverged) return cycle_from_orbit(flow, orbit, phase, options);
+  if (orbit.status == ShootingStatus::kEquilibrium) {
+    c.status = CycleStatus::kNone;
+    c.message = "the shooting from the settle " + orbit.message;
+    return c;
+  }
+  const auto [lo, hi] = std::minmax_element(r.positions.begin() + n / 2, r.positions.end());
+  const double spread = (*hi - *lo) / r.range;
+  c.status = spread > options.quasi_periodic_spread ? CycleStatus::kQuasiPeriodic : CycleStatus::kFailed;
+  c.message = fmt::format("{}; the settle's last {} Poincaré returns spread over {:.3g} of its amplitude{}",
+                          orbit.message, n - n / 2, spread,
+                          c.status == CycleStatus::kQuasiPeriodic ? " (no return to a fixed point: quasi-periodic)" : "");
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(CycleStatus s) {
+  switch (s) {
+    case CycleStatus::kConverged: return "converged";
+    case CycleStatus::kNone: return "none";
+    case CycleStatus::kFailed: return "failed";
+    case CycleStatus::kQuasiPeriodic: return "quasi-periodic";
+  }
+  return "?";
+}
+
+ShootingOptions CycleOptions::default_shooting() {
+  ShootingOptions o;
+  o.tolerance = 1e-6;       // of the clearance: 100 x IDA's relative accuracy
+  o.difference_step = 3e-5;  // about sqrt(rtol) of RotorFlowOptions
+  o.max_iterations = 12;
+  return o;
+}
+
+Model autonomous_model(CaseSpec spec) {
+  spec.rotor.unbalance.clear();
+  return build_model(spec);
+}
+
+WhirlCycle find_cycle(RotorCycleFlow& flow, const std::optional<WhirlCycle>& start, bool settle,
+                      const CycleOptions& options) {
+  WhirlCycle c;
+  c.speed_hz = flow.parameter();
+  c.status = CycleStatus::kNone;
+  if (start && start->status == CycleStatus::kConverged) {
+    try {
+      const PeriodicOrbit orbit = shoot_periodic_orbit(flow, start->x0, start->period_s,
+                                                       phase_condition(start->phase_component), options.shooting);
+      if (orbit.status == ShootingStatus::kConverged) c = cycle_from_orbit(flow, orbit, start->phase_component, options);
+      else c.message = fmt::format("from the cycle at {:.6g} Hz: {}", start->speed_hz, orbit.message);
+    } catch (const FlowError& e) {
+      c.message = fmt::format("from the cycle at {:.6g} Hz: {}", start->speed_hz, e.what());
+    }
+    if (c.status == CycleStatus::kConverged || !settle) return c;
+  }
+  if (!settle) {
+    c.message = "no cycle to start from";
+    return c;
+  }
+  try {
+    return cycle_from_settle(flow, flow.model(), options);
+  } catch (const FlowError& e) {
+    c.status = CycleStatus::kFailed;
+    c.message = e.what();
+    return c;
+  }
+}
+
+namespace {
+
+CampbellResult equilibrium_campbell(const Model& model, const CampbellOptions& options) {
+  OperatingPointOptions op;
+  op.linearize.penalty_stiffness = model.spec.campbell.penalty_stiffness;
+  const LinearizerFactory factory = [&model, op] {
+    auto linearizer = std::make_shared<EquilibriumLinearizer>(model, op);
+    return Linearizer([linearizer](double speed_hz) { return (*linearizer)(speed_hz); });
+  };
+  return run_campbell(factory, options);
+}
+
+bool stop_requested(const CycleOptions& options) { return options.stop && options.stop->load(); }
+
+// Upwards: from the previous speed's cycle, else from a settle where the equilibrium is
+// unstable. Then downwards from the lowest speed with a cycle, from cycle to cycle.
+void sweep_speeds(const Model& model, const CampbellResult& campbell, const CycleOptions& options, CyclesResult& r) {
+  const std::vector<double>& speeds = campbell.speeds_hz;
+  RotorCycleFlow flow(model, speeds.front(), options.flow);
+  std::optional<WhirlCycle> previous;
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    if (stop_requested(options)) return void(r.interrupted = true);
+    if (options.progress) options.progress({"cycle", speeds[k], static_cast<int>(k), static_cast<int>(speeds.size())});
+    flow.set_parameter(speeds[k]);
+    const bool equilibrium_stable = campbell.status[k].ok && campbell.modal[k].stable();
+    WhirlCycle c = find_cycle(flow, previous, !equilibrium_stable, options);
+    if (c.status == CycleStatus::kNone && equilibrium_stable && !previous)
+      c.message = "the equilibrium is stable and no cycle continues from a lower speed";
+    previous = c.status == CycleStatus::kConverged ? std::optional<WhirlCycle>(c) : std::nullopt;
+    r.cycles.push_back(std::move(c));
+  }
+  const auto first = std::find_if(r.cycles.begin(), r.cycles.end(),
+                                  [](const WhirlCycle& c) { return c.status == CycleStatus::kConverged; });
+  for (auto k = first - r.cycles.begin() - 1; first != r.cycles.end() && k >= 0; --k) {
+    if (stop_requested(options)) return void(r.interrupted = true);
+    flow.set_parameter(speeds[k]);
+    WhirlCycle c = find_cycle(flow, r.cycles[k + 1], false, options);
+    if (c.status != CycleStatus::kConverged) break;
+    r.cycles[k] = std::move(c);
+  }
+}
+
+}  // namespace
+
+CyclesResult analyse_cycles(const Model& model, const CampbellOptions& campbell_options, const CycleOptions& options) {
+  if (!model.rotor.unbalance.empty())
+    throw std::invalid_argument("cycles: the model must have no unbalance (autonomous_model)");
+  CyclesResult r;
+  r.campbell = equilibrium_campbell(model, campbell_options);
+  for (const Crossing& c : r.campbell.crossings) {
+    if (c.to != CrossingDirection::kToUnstable || stop_requested(options)) continue;
+    try {
+      r.hopf.push_back(follow_hopf_branch(model, c, options));
+    } catch (const std::exception& e) {  // the onset's equilibrium or modes, or a film
+      HopfPoint h;
+      h.speed_hz = c.speed_hz;
+      h.frequency_hz = c.frequency_hz;
+      h.type = "undetermined";
+      h.message = fmt::format("no branch from the onset at {:.6g} Hz: {}", c.speed_hz, e.what());
+      r.hopf.push_back(std::move(h));
+    }
+  }
+  sweep_speeds(model, r.campbell, options, r);
+  return r;
+}
+
+}  // namespace whirl
