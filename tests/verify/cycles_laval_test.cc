@@ -67,6 +67,32 @@ std::string constant_runup(double speed_hz, double duration) {
                      speed_hz, duration);
 }
 
+// The branch's max eps at a speed, linearly between its orbits (a supercritical branch
+// rises with the speed).
+double branch_eps_at(const HopfPoint& h, double speed_hz) {
+  for (std::size_t j = 1; j < h.branch.size(); ++j) {
+    const WhirlCycle &a = h.branch[j - 1], &b = h.branch[j];
+    if (speed_hz >= a.speed_hz && speed_hz <= b.speed_hz)
+      return largest_eps(a) + (largest_eps(b) - largest_eps(a)) * (speed_hz - a.speed_hz) / (b.speed_hz - a.speed_hz);
+  }
+  ADD_FAILURE() << speed_hz << " Hz is outside the branch";
+  return 0.0;
+}
+
+// A run-up settled over its last 0.3 s sits on the cycle within this (the branch is steep
+// near the onset, 0.1 of eps per Hz, and its orbits relax slowly).
+constexpr double kBranchEpsTolerance = 0.03;
+
+// A constant-speed run-up from the equilibrium, the disk kicked by 1e-3 of the clearance.
+RunupResult run_from_equilibrium(double speed_hz, double duration) {
+  const Model model = laval_model(constant_runup(speed_hz, duration));
+  ModelWorkspace ws = model.make_workspace();
+  RunupOptions start = test::quiet();
+  start.initial_state = equilibrium_state(model, speed_hz, ws);
+  start.initial_state->q(model.rotor.nodes[1].first_dof) += 1e-3 * kClearance;
+  return run_runup(model, start);
+}
+
 // Issue 18, check 2: at 300 Hz (above the linear onset) the cycle the shooting closes is the
 // one a long constant-speed run-up from rest settles on.
 TEST(CyclesLaval, CycleAt300HzMatchesTheSettledRunup) {
@@ -97,36 +123,44 @@ TEST(CyclesLaval, HopfBranchStartsAtTheLinearOnsetAndItsTypeMatchesRunups) {
   EXPECT_NEAR(*h.branch_speed_hz, h.speed_hz, 0.01 * h.speed_hz);
   ASSERT_NE(h.type, "undetermined") << h.message;
   const double small_orbit = largest_eps(h.branch.front());
-  // Just above the onset, from the equilibrium: a subcritical onset jumps to the large orbit
-  // beyond the fold; a supercritical one settles on a small orbit near the branch's start.
-  const Model above = laval_model(constant_runup(1.02 * h.speed_hz, 2.0));
-  ModelWorkspace ws = above.make_workspace();
-  RunupOptions start = test::quiet();
-  start.initial_state = equilibrium_state(above, 1.02 * h.speed_hz, ws);
-  start.initial_state->q(above.rotor.nodes[1].first_dof) += 1e-3 * kClearance;  // the disk's y: a small kick
-  const RunupResult jump = run_runup(above, start);
+  // Just above the onset, from the equilibrium with a small kick: a subcritical onset jumps
+  // to the large orbit beyond the fold; a supercritical one settles on the branch's orbit.
+  const double speed_above = 1.02 * h.speed_hz;
+  const RunupResult jump = run_from_equilibrium(speed_above, 2.0);
   ASSERT_EQ(jump.status, RunupStatus::kCompleted) << jump.message;
   const double eps_above = settled_tail(jump, 0.3).max_eps;
   if (h.type == "subcritical") {
     EXPECT_GT(eps_above, small_orbit + 0.2) << "no jump to a large orbit above a subcritical onset";
     ASSERT_TRUE(h.fold_speed_hz.has_value()) << h.message;
-    // Run-down from the whirl above the onset to below the fold: the whirl persists below
-    // the onset and collapses near the fold.
-    const double top = 1.05 * h.speed_hz, bottom = 0.9 * *h.fold_speed_hz;
-    const Model down = laval_model(fmt::format(
-        "profile = \"linear\"\nspeed_start = {}\nspeed_end = {}\nhold = 0\nramp_end = 4\nduration = 4\n"
-        "sample_rate = 20000\nrecord = [\"disk.y\", \"left.eps\", \"right.eps\"]\n", top, bottom));
-    RunupOptions o = test::quiet();
-    o.settle_time = 1.0;
-    const RunupResult rd = run_runup(down, o);
-    ASSERT_EQ(rd.status, RunupStatus::kCompleted) << rd.message;
-    const std::vector<double> t = rd.recording.column(0), left = rd.recording.column("left.eps");
-    // The eccentricity at the linear onset speed (passed at t_onset) is still the whirl's.
-    const double t_onset = 4.0 * (top - h.speed_hz) / (top - bottom);
-    const auto at = [&](double time) { return left[std::min<std::size_t>(t.size() - 1, time * 20000)]; };
-    EXPECT_GT(at(t_onset + 0.2), small_orbit + 0.2) << "the whirl did not persist below the onset";
   } else {
-    EXPECT_LT(eps_above, largest_eps(h.branch.back()) + 0.05);
+    EXPECT_NEAR(eps_above, branch_eps_at(h, speed_above), kBranchEpsTolerance);
+  }
+  // A run-down through the onset from the whirl above it: below a subcritical onset the
+  // whirl persists (down to about the fold); below a supercritical one it dies away (no
+  // hysteresis). Above the onset a run-down lags the branch (0.70 against 0.56 at 1.02 of
+  // the onset: the orbit relaxes at a Floquet rate near 0 there), so that is not compared.
+  const double top = 1.03 * h.speed_hz, bottom = h.fold_speed_hz ? 0.9 * *h.fold_speed_hz : 0.95 * h.speed_hz;
+  const Model down = laval_model(fmt::format(
+      "profile = \"linear\"\nspeed_start = {}\nspeed_end = {}\nhold = 0\nramp_end = 4\nduration = 4\n"
+      "sample_rate = 20000\nrecord = [\"disk.y\", \"left.eps\", \"right.eps\"]\n", top, bottom));
+  RunupOptions o = test::quiet();
+  o.settle_time = 1.0;
+  const RunupResult rd = run_runup(down, o);
+  ASSERT_EQ(rd.status, RunupStatus::kCompleted) << rd.message;
+  const std::vector<double> t = rd.recording.column(0), left = rd.recording.column("left.eps");
+  const auto time_at = [&](double speed) { return 4.0 * (top - speed) / (top - bottom); };
+  // The largest eps over 0.05 s around the time the run-down passes `speed`.
+  const auto eps_near = [&](double speed) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (std::abs(t[i] - time_at(speed)) < 0.025) e = std::max(e, left[i]);
+    return e;
+  };
+  const double below = 0.98 * h.speed_hz;
+  if (h.type == "subcritical") {
+    EXPECT_GT(eps_near(below), small_orbit + 0.2) << "the whirl did not persist below the onset";
+  } else {
+    EXPECT_LT(eps_near(below), small_orbit + kBranchEpsTolerance) << "whirl below a supercritical onset";
   }
 }
 
