@@ -47,6 +47,9 @@ while read -r name time unit; do row "whirl bearing, 20 speeds: $name" "$time $u
 while read -r name time unit; do row "rotor $name" "$time $unit"; done \
   < <(bench modal_bench 'BM_Assembly|BM_ModalDense/99|BM_ModalSparse/(99|999)|BM_Campbell100Speeds')
 
+while read -r name time unit; do row "one whirl cycle, Laval, 300 Hz: $name" "$time $unit"; done \
+  < <(bench cycles_bench 'BM_LavalCycle')
+
 laval=$root/cases/laval_circular.toml
 turbo=$root/cases/turbocharger_frb_circular.toml
 row "Campbell, Laval, Reynolds 48x12, 100 speeds, 1 thread" "$(wall "$whirl" campbell "$laval" --quiet)"

@@ -51,11 +51,13 @@ void RotorCycleFlow::set_parameter(double speed_hz) {
   rebuild();
 }
 
-void RotorCycleFlow::rebuild() {
+void RotorCycleFlow::rebuild(bool coarse) {
+  coarse_ = coarse;
   if (!(speed_hz_ > 0.0)) throw std::invalid_argument(fmt::format("periodic orbits: speed {} Hz; expected > 0", speed_hz_));
   profile_ = std::make_unique<SpeedProfile>(SpeedProfile::constant(speed_hz_));
   const double omega = speed_hz_ / kHzPerRad;
-  problem_ = std::make_unique<RunupProblem>(model_, *profile_, 0.0, options_.atol, options_.rtol, omega);
+  problem_ = std::make_unique<RunupProblem>(model_, *profile_, 0.0, coarse ? options_.settle_atol : options_.atol,
+                                            coarse ? options_.settle_rtol : options_.rtol, omega);
 }
 
 Eigen::VectorXd RotorCycleFlow::scale() const {
@@ -101,15 +103,16 @@ int RotorCycleFlow::velocity_component(int dof) const {
 // carries over to a start near the last end: the next shooting iterate or difference. A
 // start far from it gets a fresh problem, without that history.
 template <class Visit>
-void RotorCycleFlow::integrate(const Eigen::VectorXd& x0, const std::vector<double>& outputs, Visit&& visit) {
-  if ((x0 - reduce(last_)).cwiseQuotient(scale()).lpNorm<Eigen::Infinity>() > kNearLastEnd) {
-    rebuild();
+void RotorCycleFlow::integrate(const Eigen::VectorXd& x0, const std::vector<double>& outputs, bool coarse,
+                               Visit&& visit) {
+  if (coarse != coarse_ || (x0 - reduce(last_)).cwiseQuotient(scale()).lpNorm<Eigen::Infinity>() > kNearLastEnd) {
+    rebuild(coarse);
     last_time_ = 0.0;
   }
   const double t0 = last_time_, end = t0 + outputs.back();
   IdaSetup setup;
   setup.start_time = t0;
-  setup.rtol = options_.rtol;
+  setup.rtol = coarse ? options_.settle_rtol : options_.rtol;
   setup.sample_spacing = outputs.back() / options_.min_steps;
   setup.sparse = problem_->size() > kDenseLimit;
   setup.stops = {end};
@@ -120,7 +123,7 @@ void RotorCycleFlow::integrate(const Eigen::VectorXd& x0, const std::vector<doub
                       : ida.failure() ? IdaSession::flag_name(ida.failure()->flag) : std::string("unknown");
     for (const std::string* more : {&e.ida_message, &e.fatal, &e.recoverable})
       if (!more->empty()) why += "; " + *more;
-    rebuild();  // a failed integration leaves no history to extrapolate from
+    rebuild(coarse);  // a failed integration leaves no history to extrapolate from
     last_time_ = 0.0;
     return FlowError(fmt::format("{} at {:.6g} Hz, t = {:.6g} s: {}", where, speed_hz_, ida.time() - t0, why));
   };
@@ -137,7 +140,7 @@ void RotorCycleFlow::integrate(const Eigen::VectorXd& x0, const std::vector<doub
 void RotorCycleFlow::advance(const Eigen::VectorXd& x0, double period, Eigen::VectorXd& x_end, Eigen::VectorXd& rate_end) {
   x_end.resize(dimension());
   rate_end.resize(dimension());
-  integrate(x0, {period}, [&](std::size_t, const double* y, const double* yp) {
+  integrate(x0, {period}, false, [&](std::size_t, const double* y, const double* yp) {
     for (int i = 0; i < dimension(); ++i) {
       x_end(i) = y[y_index_[i]];
       rate_end(i) = yp[y_index_[i]];
@@ -145,11 +148,12 @@ void RotorCycleFlow::advance(const Eigen::VectorXd& x0, double period, Eigen::Ve
   });
 }
 
-std::vector<ModelState> RotorCycleFlow::trajectory(const Eigen::VectorXd& x0, double duration, int count) {
+std::vector<ModelState> RotorCycleFlow::trajectory(const Eigen::VectorXd& x0, double duration, int count,
+                                                   bool coarse) {
   std::vector<double> outputs;
   for (int k = 0; k <= count; ++k) outputs.push_back(duration * k / count);
   std::vector<ModelState> states;
-  integrate(x0, outputs, [&](std::size_t k, const double* y, const double*) {
+  integrate(x0, outputs, coarse, [&](std::size_t k, const double* y, const double*) {
     states.push_back(problem_->state_at(last_time_ + outputs[k], y));
   });
   return states;

@@ -23,6 +23,10 @@ struct RotorFlowOptions {
   // differences two integrations (docs/numerics.md, "Periodic orbits by shooting").
   double rtol = 1e-9;
   double atol = 1e-13;  // m, scaled per DOF kind as in a run-up (runup_tolerances.h)
+  // Tolerances of a settle (trajectory with coarse = true): a run-up's, since a settle
+  // only has to come near the cycle.
+  double settle_rtol = 1e-6;
+  double settle_atol = 1e-9;  // m
   // IDA's step bound as a fraction of the integrated time (at least this many steps).
   int min_steps = 50;
 };
@@ -40,9 +44,9 @@ class RotorCycleFlow : public AutonomousFlow {
   void set_parameter(double speed_hz) override;
   void advance(const Eigen::VectorXd& x0, double period, Eigen::VectorXd& x_end, Eigen::VectorXd& rate_end) override;
 
-  // The model states at count + 1 equally spaced times over [0, duration] from x0.
-  // Throws FlowError when the integration fails.
-  std::vector<ModelState> trajectory(const Eigen::VectorXd& x0, double duration, int count);
+  // The model states at count + 1 equally spaced times over [0, duration] from x0, with the
+  // settle tolerances if coarse. Throws FlowError when the integration fails.
+  std::vector<ModelState> trajectory(const Eigen::VectorXd& x0, double duration, int count, bool coarse = false);
 
   Eigen::VectorXd reduce(const ModelState& s) const;
   // The model state of x; algebraic components as last integrated (a start guess for IDA).
@@ -54,10 +58,10 @@ class RotorCycleFlow : public AutonomousFlow {
   double clearance() const { return clearance_; }
 
  private:
-  void rebuild();
-  // Integrates from x0 through the stops; calls visit(k, y, yp) at each.
+  void rebuild(bool coarse = false);
+  // Integrates from x0 to each output time; calls visit(k, y, yp) there.
   template <class Visit>
-  void integrate(const Eigen::VectorXd& x0, const std::vector<double>& stops, Visit&& visit);
+  void integrate(const Eigen::VectorXd& x0, const std::vector<double>& outputs, bool coarse, Visit&& visit);
 
   const Model& model_;
   RotorFlowOptions options_;
@@ -68,6 +72,7 @@ class RotorCycleFlow : public AutonomousFlow {
   double clearance_ = 0.0;
   ModelState last_;  // the end of the last integration: its algebraic components
   double last_time_ = 0.0;  // and its time, where the next one starts
+  bool coarse_ = false;     // the problem has the settle tolerances
 };
 
 }  // namespace whirl

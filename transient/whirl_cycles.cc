@@ -121,9 +121,9 @@ WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const Cyc
   const double settle = options.settle_revolutions * revolution, window = options.window_revolutions * revolution;
   ModelState rest = model.rest_state();
   rest.shaft_speed = c.speed_hz * 2.0 * std::numbers::pi;
-  const std::vector<ModelState> settled = flow.trajectory(flow.reduce(rest), settle, 1);
+  const std::vector<ModelState> settled = flow.trajectory(flow.reduce(rest), settle, 1, true);
   const int samples = static_cast<int>(options.window_revolutions * options.samples_per_revolution);
-  const std::vector<ModelState> tail = flow.trajectory(flow.reduce(settled.back()), window, samples);
+  const std::vector<ModelState> tail = flow.trajectory(flow.reduce(settled.back()), window, samples, true);
   const SectionReturns r = section_returns(flow, model, tail, window / samples);
   if (r.dof < 0 || r.range < options.min_amplitude * flow.clearance() || r.times.size() < 3) {
     c.status = CycleStatus::kNone;
