@@ -168,6 +168,10 @@ ShootingOptions CycleOptions::default_shooting() {
   o.tolerance = 1e-6;       // of the clearance: 100 x IDA's relative accuracy
   o.difference_step = 3e-5;  // about sqrt(rtol) of RotorFlowOptions
   o.max_iterations = 12;
+  // Journals near eps = 1 leave a few hundredths of the clearance to the wall: long steps
+  // close the film, and are halved until they do not.
+  o.max_step = 0.05;
+  o.step_halvings = 8;
   return o;
 }
 
