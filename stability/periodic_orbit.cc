@@ -148,6 +148,7 @@ class Shooter {
   bool take_step(Iterate& it, Eigen::VectorXd step, std::string& message) {
     const double longest = step.lpNorm<Eigen::Infinity>();
     if (longest > options_.max_step) step *= options_.max_step / longest;
+    std::string last_failure;
     for (int attempt = 0; attempt <= options_.step_halvings; ++attempt, step *= 0.5) {
       Iterate trial = it;
       int c = 0;
@@ -159,10 +160,12 @@ class Shooter {
         it = std::move(trial);
         return true;
       } catch (const FlowError& e) {
-        message = fmt::format("the flow failed along the Newton step: {}", e.what());
+        last_failure = e.what();
       }
     }
     if (spec_.free_parameter) flow_.set_parameter(it.parameter);
+    message = fmt::format("the flow failed along the Newton step, also after {} halvings: {}", options_.step_halvings,
+                          last_failure);
     return false;
   }
 

@@ -1,5 +1,6 @@
 // `whirl cycles`: the JSON keys of README "whirl cycles" on the Laval rotor with short films
-// at one speed above the onset, the files of --out, and bad --speeds refused with exit 2.
+// at two speeds above the onset (where the shooting converges: README, Known limits), the
+// files of --out, and bad --speeds refused with exit 2.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,7 +19,7 @@ const std::string kShortFilms =
 TEST(CliCycles, JsonKeysAndArtifacts) {
   const auto out = std::filesystem::temp_directory_path() / ("whirl_cycles_" + std::to_string(::getpid()));
   const CliRun run = run_whirl("cycles " + source_case("laval_circular.toml") + kShortFilms +
-                               " --speeds 300,310 --json --quiet --out " + out.string());
+                               " --speeds 290,300 --json --quiet --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["cycles"].size(), 2u);
@@ -30,7 +31,7 @@ TEST(CliCycles, JsonKeysAndArtifacts) {
   EXPECT_TRUE(c["max_eps"].contains("left") && c["max_eps"].contains("right"));
   EXPECT_EQ(c["floquet_multipliers"].size(), c["floquet_exponents_per_s"].size());
   EXPECT_TRUE(c["floquet_multipliers"][0].contains("abs") && c["floquet_multipliers"][0].contains("arg_deg"));
-  EXPECT_TRUE(j["hopf"].is_array());  // no onset between 300 and 310 Hz
+  EXPECT_TRUE(j["hopf"].is_array());  // no onset between 290 and 300 Hz
   EXPECT_NE(j["unbalance"].get<std::string>().find("off"), std::string::npos);
   for (const char* file : {"cycles.json", "cycles.csv", "hopf_branches.csv", "bifurcation_stable.dat", "bifurcation.gp"})
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
