@@ -14,6 +14,9 @@
 #include <string>
 #include <utility>
 
+#include "film/film_accuracy.h"
+#include "stability/load_continuation.h"
+
 namespace whirl {
 
 namespace {
@@ -59,10 +62,7 @@ std::optional<Residual> residual(const Problem& p, const Eigen::Vector2d& x) {
 // fresh workspace, where a cavitating film's free boundary may settle a cell apart
 // (docs/numerics.md, "Equilibrium acceptance").
 double film_accuracy(const Problem& p, const Eigen::Vector2d& x, const Residual& warm) {
-  const FilmSpec& s = p.film.spec();
-  const double area = kTwoPi * s.radius * s.length;
-  double accuracy = p.film.solve_tolerance() *
-                    std::abs(warm.max_pressure - s.ambient_pressure) * area / p.load;
+  double accuracy = film_tolerance_force(p.film, warm.max_pressure) / p.load;
   const std::unique_ptr<FilmWorkspace> fresh = p.film.make_workspace();
   Problem cold = p;
   cold.ws = fresh.get();
@@ -125,8 +125,13 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
       return out;
     }
     previous = norm;
-    const FilmCoefficients fc =
-        film_coefficients(p.film, *p.ws, static_state(p, x), o.step_fraction);
+    FilmCoefficients fc;
+    try {
+      fc = film_coefficients(p.film, *p.ws, static_state(p, x), o.step_fraction);
+    } catch (const FilmClosedError& e) {  // a lobed film's gap is below c - |e| somewhere
+      out.reason = fmt::format("a difference step of the film's stiffness closes it ({})", e.what());
+      return out;
+    }
     const Eigen::FullPivLU<Eigen::Matrix2d> lu(-fc.stiffness * p.clearance / p.load);
     if (!lu.isInvertible()) {
       out.reason = "the film's stiffness matrix is singular";
@@ -163,40 +168,6 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
   }
 }
 
-// Continuation in the load from x at W / 16: each level starts from the last converged
-// one; a level that fails is retried closer to it (the growth factor square-rooted), at
-// most kMaxCuts times. Returns the outcome at the full load, or the failure of the last
-// level tried (its reason naming that level).
-NewtonOutcome load_continuation(const Problem& p, Eigen::Vector2d x,
-                                const BearingAnalysisOptions& o, int& iterations) {
-  constexpr int kMaxCuts = 8;
-  double reached = 0.0, scale = 1.0 / 16.0, growth = 2.0;
-  for (int cuts = 0;;) {
-    Problem level = p;
-    level.load = p.load * scale;
-    NewtonOutcome out = newton(level, x, o);
-    iterations += out.iterations;
-    if (out.converged) {
-      if (scale == 1.0) return out;
-      x = out.x;
-      reached = scale;
-      scale = std::min(1.0, scale * growth);
-      continue;
-    }
-    if (++cuts > kMaxCuts) {
-      out.reason = fmt::format("load continuation stalled at {:.4g} of the load ({})", scale,
-                               out.reason);
-      return out;
-    }
-    if (reached == 0.0) {
-      scale *= 0.5;
-    } else {
-      growth = std::sqrt(growth);
-      scale = std::min(1.0, reached * growth);
-    }
-  }
-}
-
 // The equilibrium at the full load: from `last` (continuation in speed), from the default
 // start, then by the load continuation. When all fail, the outcome returned is the best
 // iterate AT the full load (the continuation's last level resumed at the full load when
@@ -216,12 +187,20 @@ NewtonOutcome solve_point(const Problem& p, const std::optional<Eigen::Vector2d>
   };
   if (last && attempt(*last)) return best;
   if (attempt(default_start)) return best;
-  NewtonOutcome ramp = load_continuation(p, default_start, o, iterations);
-  if (ramp.converged) return ramp;
-  const std::string ramp_reason = ramp.reason;
-  NewtonOutcome resumed = newton(p, ramp.x, o);  // the ramp's last iterate, at the full load
+  NewtonOutcome level;  // the last level the continuation tried
+  const LoadContinuation ramp = continue_in_load(
+      [&](double scale, const Eigen::VectorXd& start) {
+        Problem at = p;
+        at.load = p.load * scale;
+        level = newton(at, start, o);
+        iterations += level.iterations;
+        return LoadLevel{level.converged, level.x, level.reason};
+      },
+      default_start);
+  if (ramp.reached == 1.0) return level;
+  NewtonOutcome resumed = newton(p, level.x, o);  // the ramp's last iterate, at the full load
   iterations += resumed.iterations;
-  resumed.reason = fmt::format("{}; resumed at the full load: {}", ramp_reason, resumed.reason);
+  resumed.reason = fmt::format("{}; resumed at the full load: {}", ramp.failure, resumed.reason);
   keep(std::move(resumed));
   return best;
 }
@@ -362,9 +341,17 @@ BearingAnalysisResult analyze_bearing(const FilmModel& film,
     point.min_thickness_m = loads.min_thickness;
     point.friction_torque_nm = loads.torque_on_inner;
     if (options.coefficients) {
-      const FilmCoefficients fc = film_coefficients(film, *ws, k, options.step_fraction);
-      point.stiffness = fc.stiffness;
-      point.damping = fc.damping;
+      try {
+        const FilmCoefficients fc = film_coefficients(film, *ws, k, options.step_fraction);
+        point.stiffness = fc.stiffness;
+        point.damping = fc.damping;
+      } catch (const FilmClosedError& e) {
+        point.status = BearingPointStatus::kEccentricityLimit;
+        point.message = fmt::format(
+            "speed {:g} Hz, load {:g} N: equilibrium at eccentricity ratio {:.6f}, but a "
+            "difference step of the coefficients closes the film ({})",
+            speed_hz, options.load, eps, e.what());
+      }
     }
     result.points.push_back(point);
   }

@@ -1,26 +1,29 @@
 // Static equilibrium of a Model at a shaft speed (docs/design.md §4.5): Newton on
 //   F_b(q, 0, w, theta, Omega) + F_g - K q = 0   (rotor and ring positions, supports held),
 //   T_k(q, w) = 0                                 (torque balance of every floating ring),
-// with the Jacobian from Bearing::coefficients(); steps are damped (halved until the
-// residual decreases and no film closes), and a continuation in the static load (levels
-// halved where one fails) is the fallback when Newton from the initial guess fails; the
-// message of a failure names the full load's last iterate and residual, and why.
+// with the Jacobian from Bearing::coefficients(); steps are held in a trust region (bearing
+// DOFs move at most a quarter of the bearing's clearance) and damped (halved until the
+// residual decreases and no film closes); a stalled Newton is accepted at the films' own
+// accuracy (Bearing::resolution()). The shared load continuation (load_continuation.h) is
+// the fallback when Newton from the initial guess fails; the message of a failure names the
+// full load's last iterate and residual, and why (docs/numerics.md, "Load continuation and
+// acceptance").
 #pragma once
 
 #include <string>
 
 #include "model/model.h"
+#include "stability/load_continuation.h"
 
 namespace whirl {
 
 struct EquilibriumOptions {
-  double tolerance = 1e-10;  // on |R_q|_inf / |F_g|_inf, and on the relative Newton step
-  // Accepted when no damped step helps any more (the film solves' noise floor, ~1e-8) and
-  // both the relative force residual and the relative ring-speed step are below this.
-  double stagnation_tolerance = 1e-6;
+  // Accepted outright at |R_q|_inf / |F_g|_inf and a relative ring-speed step below this;
+  // a stalled Newton is accepted at the films' accuracy (above), at most 1e-6.
+  double tolerance = 1e-10;
   int max_iterations = 60;   // Newton iterations per load level
   int max_halvings = 30;     // step halvings per iteration
-  int load_steps = 10;       // load levels of the continuation fallback (before halving)
+  LoadContinuationOptions continuation;  // the fallback's load levels
   double ring_speed_guess = 0.3;  // initial ring speed / shaft speed
 };
 

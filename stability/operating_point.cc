@@ -1,8 +1,13 @@
 // Equilibrium, then linearization there, from rest or warm-started (operating_point.h).
 #include "stability/operating_point.h"
 
+#include <fmt/format.h>
+
 #include <numbers>
 #include <stdexcept>
+
+#include "film/film_model.h"
+#include "film/reynolds_film.h"
 
 namespace whirl {
 
@@ -45,7 +50,14 @@ ModelState EquilibriumLinearizer::equilibrium(double speed_hz) {
 
 LinearSystem EquilibriumLinearizer::operator()(double speed_hz) {
   const ModelState state = equilibrium(speed_hz);
-  return linearize(model_, state, workspace_, options_.linearize);
+  try {
+    return linearize(model_, state, workspace_, options_.linearize);
+  } catch (const FilmClosedError& e) {  // a difference step at an equilibrium near the wall
+    throw FilmClosedError(fmt::format("linearization at {:g} Hz: {}", speed_hz, e.what()),
+                          e.eccentricity_ratio());
+  } catch (const ReynoldsConvergenceError& e) {
+    throw ReynoldsConvergenceError(fmt::format("linearization at {:g} Hz: {}", speed_hz, e.what()));
+  }
 }
 
 }  // namespace whirl

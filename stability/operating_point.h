@@ -32,7 +32,8 @@ struct OperatingPointOptions {
 };
 
 // The static equilibrium at one speed. Throws EquilibriumError when Newton and the
-// continuation fail; FilmClosedError and ReynoldsConvergenceError from the films propagate.
+// continuation fail; FilmClosedError and ReynoldsConvergenceError from the films propagate,
+// their messages prefixed with the speed (and the bearing and film named by the bearing).
 ModelState equilibrium_state(const Model& model, double speed_hz, ModelWorkspace& workspace,
                              const EquilibriumOptions& options = {});
 

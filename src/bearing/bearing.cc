@@ -35,6 +35,16 @@ std::unique_ptr<FilmModel> film_of(const BearingSpec& spec, const FilmSpec& film
 
 }  // namespace
 
+BearingOutput Bearing::resolution(const BearingInput& in, BearingWorkspace& ws) const {
+  const BearingOutput warm = evaluate(in, ws);
+  const std::unique_ptr<BearingWorkspace> fresh_ws = make_workspace();
+  const BearingOutput fresh = evaluate(in, *fresh_ws);
+  BearingOutput out = tolerance_loads(warm);
+  out.force = out.force.cwiseMax(2.0 * (fresh.force - warm.force).cwiseAbs());
+  out.ring_torque = std::max(out.ring_torque, 2.0 * std::abs(fresh.ring_torque - warm.ring_torque));
+  return out;
+}
+
 BearingCoefficients Bearing::coefficients(const BearingInput& in, BearingWorkspace& ws) const {
   const int n = num_positions();
   const bool ring = has_ring();

@@ -74,9 +74,17 @@ class Bearing {
   virtual bool films_open(const BearingInput& /*in*/) const { return clearances().empty(); }
   // Central finite differences of evaluate(), step scaled with the smallest clearance.
   virtual BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws) const;
+  // What evaluate() cannot resolve at this state, per output (|force| N, |ring torque| N m):
+  // the force of the films' solve tolerances, or twice the spread between the solve warm
+  // started from ws and one from a fresh workspace (a cavitating film's free boundary may
+  // settle a cell apart), whichever is larger. Zero for a bearing without films.
+  BearingOutput resolution(const BearingInput& in, BearingWorkspace& ws) const;
 
  protected:
   explicit Bearing(std::string name) : name_(std::move(name)) {}
+  // The films' solve-tolerance loads (film_tolerance_force()) on each output, given the
+  // loads evaluate() returned; none without films.
+  virtual BearingOutput tolerance_loads(const BearingOutput& /*loads*/) const { return {}; }
 
  private:
   std::string name_;

@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 
 #include <cassert>
+#include <cmath>
 #include <stdexcept>
 
 #include "bearing/film_evaluation.h"
+#include "film/film_accuracy.h"
 
 namespace whirl {
 namespace {
@@ -94,6 +96,19 @@ BearingOutput FloatingRingBearing::evaluate(const BearingInput& in, BearingWorks
   out.friction_torque[1] = lo.torque_on_inner;
   out.max_pressure[0] = li.max_pressure;
   out.max_pressure[1] = lo.max_pressure;
+  return out;
+}
+
+// The inner film acts on the journal and the ring, the outer one on the ring; the torque
+// on the ring is resolved to the solve tolerances of both films' friction torques.
+BearingOutput FloatingRingBearing::tolerance_loads(const BearingOutput& loads) const {
+  const double inner = film_tolerance_force(*inner_, loads.max_pressure[0]);
+  const double outer = film_tolerance_force(*outer_, loads.max_pressure[1]);
+  BearingOutput out;
+  out.force.head<2>().setConstant(inner);
+  out.force.segment<2>(2).setConstant(inner + outer);
+  out.ring_torque = inner_->solve_tolerance() * std::abs(loads.friction_torque[0]) +
+                    outer_->solve_tolerance() * std::abs(loads.friction_torque[1]);
   return out;
 }
 

@@ -32,6 +32,8 @@ class FloatingRingBearing final : public Bearing {
   BearingOutput evaluate(const BearingInput& in, BearingWorkspace& ws) const override;
 
  private:
+  BearingOutput tolerance_loads(const BearingOutput& loads) const override;
+
   std::unique_ptr<FilmModel> inner_, outer_;
   double ring_mass_, ring_polar_inertia_;
   std::string where_inner_, where_outer_;  // for FilmClosedError messages

@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "bearing/film_evaluation.h"
+#include "film/film_accuracy.h"
 
 namespace whirl {
 namespace {
@@ -53,6 +54,12 @@ bool JournalBearing::films_open(const BearingInput& in) const {
   const double thinnest = spec.clearance * (1.0 - (spec.profile ? spec.profile->amplitude : 0.0));
   if (in.position.head<2>().norm() < thinnest) return true;
   return geometry_.min_thickness(kinematics(in)) > 0.0;
+}
+
+BearingOutput JournalBearing::tolerance_loads(const BearingOutput& loads) const {
+  BearingOutput out;
+  out.force.head<2>().setConstant(film_tolerance_force(*film_, loads.max_pressure[0]));
+  return out;
 }
 
 }  // namespace whirl

@@ -20,6 +20,7 @@ class JournalBearing final : public Bearing {
   bool films_open(const BearingInput& in) const override;
 
  private:
+  BearingOutput tolerance_loads(const BearingOutput& loads) const override;
   FilmKinematics kinematics(const BearingInput& in) const;
 
   std::unique_ptr<FilmModel> film_;
