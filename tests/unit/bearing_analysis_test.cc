@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "film/reynolds_film.h"
+#include "io/case_reader.h"
 #include "film/short_film.h"
 #include "support/film_spec.h"
 
@@ -163,6 +164,24 @@ TEST(BearingAnalysis, FailureReportsTheIterateAtTheRequestedLoad) {
       << p.message;
   EXPECT_NE(p.message.find("best iterate at 1e+06 N"), std::string::npos) << p.message;
   EXPECT_GT(p.force_residual, 1e-6) << p.message;
+}
+
+// A 6-lobe ring film (25 % lobes, supplied at 4 bar) at ring speeds too low to lift 0.8 N:
+// the journal runs into the lobes, where a difference step of the stiffness crosses the
+// closed gap (below c - |e| there). That is a point at the eccentricity limit with its
+// reason, not an exception out of analyze_bearing().
+TEST(BearingAnalysis, LobedFilmAtTheWallIsALimitPointNotAnException) {
+  const CaseSpec spec = read_case(WHIRL_SOURCE_DIR "/cases/turbocharger_frb_6lobe.toml");
+  const std::unique_ptr<FilmModel> film = make_film_model(spec.bearings.at(0).outer);
+  BearingAnalysisOptions o;
+  o.speeds_hz = {10.0, 40.0};
+  o.load = 0.8;
+  BearingAnalysisResult r;
+  ASSERT_NO_THROW(r = analyze_bearing(*film, o));
+  for (const BearingPoint& p : r.points) {
+    EXPECT_EQ(p.status, BearingPointStatus::kEccentricityLimit) << p.message;
+    EXPECT_NE(p.message.find("runs to the wall"), std::string::npos) << p.message;
+  }
 }
 
 }  // namespace
