@@ -21,7 +21,9 @@ struct EquilibriumOptions {
   // Accepted outright at |R_q|_inf / |F_g|_inf and a relative ring-speed step below this;
   // a stalled Newton is accepted at the films' accuracy (above), at most 1e-6.
   double tolerance = 1e-10;
-  int max_iterations = 60;   // Newton iterations per load level
+  // Newton iterations per load level: from rest the turbocharger at 50 Hz (outer films at
+  // |e|/c 0.97, Gumbel law) takes 66 in the trust region.
+  int max_iterations = 100;
   int max_halvings = 30;     // step halvings per iteration
   LoadContinuationOptions continuation;  // the fallback's load levels
   double ring_speed_guess = 0.3;  // initial ring speed / shaft speed

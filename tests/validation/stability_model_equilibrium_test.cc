@@ -51,28 +51,35 @@ TEST(ModelEquilibrium, LavalJournalsMatchTheSingleFilmAnalysisForEveryLaw) {
   }
 }
 
-TEST(ModelEquilibrium, TurbochargerRingsFromRestAtLowSpeed) {
+TEST(ModelEquilibrium, TurbochargerRingsFromRestAtLowSpeedForEveryLaw) {
   // 50 Hz from rest: the outer films run at |e|/c ~0.97 (supply pressure and weight against
   // rings turning at 7-8 % of the shaft speed); Newton from the concentric start did not
-  // converge in 60 iterations (4e-4 of its force scale) before the trust region. The
-  // warm-started path down from 100 Hz must reach the same equilibrium.
-  const Model model = build_model(read_case(WHIRL_SOURCE_DIR "/cases/turbocharger_frb_circular.toml"));
-  ModelWorkspace ws = model.make_workspace();
-  const EquilibriumResult rest = solve_equilibrium(model, kTwoPi * 50.0, ws);
-  ASSERT_TRUE(rest.converged) << rest.message;
-  RecordProperty("newton_iterations_from_rest", rest.iterations);
-  EquilibriumLinearizer warm(model);
-  for (double speed_hz : {100.0, 80.0, 65.0, 50.0}) warm.equilibrium(speed_hz);
-  const ModelState& down = warm.equilibrium(50.0);
-  EXPECT_EQ(warm.starts().fallbacks, 0);
-  double c_min = 1.0;
-  for (const BearingPlacement& p : model.bearings)
-    for (double c : p.bearing->clearances()) c_min = std::min(c_min, c);
-  EXPECT_LT((rest.state.q - down.q).cwiseAbs().maxCoeff(), 1e-5 * c_min);
-  for (int r = 0; r < model.num_rings; ++r) {
-    EXPECT_GT(rest.state.ring_speed(r), 0.0);
-    EXPECT_LT(rest.state.ring_speed(r), kTwoPi * 50.0);
-    EXPECT_NEAR(rest.state.ring_speed(r), down.ring_speed(r), 1e-6 * kTwoPi * 50.0);
+  // converge in 60 iterations (4e-4 of its force scale) before the trust region, and with
+  // the Gumbel law needs 66 in it. The warm-started path down from 100 Hz must reach the
+  // same equilibrium.
+  for (CavitationKind law : {CavitationKind::kSmooth, CavitationKind::kReynolds, CavitationKind::kGumbel}) {
+    SCOPED_TRACE(::testing::Message() << "law " << static_cast<int>(law));
+    CaseSpec spec = read_case(WHIRL_SOURCE_DIR "/cases/turbocharger_frb_circular.toml");
+    for (BearingSpec& b : spec.bearings) b.inner.cavitation = b.outer.cavitation = law;
+    const Model model = build_model(spec);
+    ModelWorkspace ws = model.make_workspace();
+    const EquilibriumResult rest = solve_equilibrium(model, kTwoPi * 50.0, ws);
+    ASSERT_TRUE(rest.converged) << rest.message;
+    RecordProperty("newton_iterations_from_rest_law_" + std::to_string(static_cast<int>(law)),
+                   rest.iterations);
+    EquilibriumLinearizer warm(model);
+    for (double speed_hz : {100.0, 80.0, 65.0}) warm.equilibrium(speed_hz);
+    const ModelState down = warm.equilibrium(50.0);
+    EXPECT_EQ(warm.starts().fallbacks, 0);
+    double c_min = 1.0;
+    for (const BearingPlacement& p : model.bearings)
+      for (double c : p.bearing->clearances()) c_min = std::min(c_min, c);
+    EXPECT_LT((rest.state.q - down.q).cwiseAbs().maxCoeff(), 1e-5 * c_min);
+    for (int r = 0; r < model.num_rings; ++r) {
+      EXPECT_GT(rest.state.ring_speed(r), 0.0);
+      EXPECT_LT(rest.state.ring_speed(r), kTwoPi * 50.0);
+      EXPECT_NEAR(rest.state.ring_speed(r), down.ring_speed(r), 1e-6 * kTwoPi * 50.0);
+    }
   }
 }
 
