@@ -202,8 +202,9 @@ std::string turning_point(const StaticProblem& p, const Eigen::VectorXd& dx, dou
   for (int k = nf; k < dx.size(); ++k)
     if (std::abs(dx(k)) > w_ref)
       return fmt::format("; the Jacobian is nearly singular in the speed of the ring of bearing "
-                         "'{}' (a turning point of its torque and force balance: no "
-                         "equilibrium with open films near this state)",
+                         "'{}' (Newton would change it by more than the shaft speed): likely a "
+                         "turning point of its torque and force balance, past which no "
+                         "equilibrium with open films is near",
                          p.ring_bearing_name(k - nf));
   return "";
 }
