@@ -162,10 +162,10 @@ set cblabel 'pressure [bar, absolute]'
 set view map
 set xrange [0:360]
 set xtics 45
-set palette rgb 33,13,10
+{}
 set key below
 {}plot 'pressure_field.dat' u 1:2:3 w image t '', 'pressure_cavitated.dat' u 1:2 w p pt 7 ps 0.4 lc rgb 'black' t 'cavitated (p = p_{{cav}})'
-)", gnuplot_quote(title), zones);
+)", gnuplot_quote(title), kPalette, zones);
   render_plot(context.out(), "pressure_field", body, 1100, 500);
 }
 

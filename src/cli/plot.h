@@ -17,4 +17,10 @@ bool render_plot(const std::filesystem::path& dir, const std::string& name,
 // the enhanced-text specials escaped. Not for file names.
 std::string gnuplot_quote(const std::string& text);
 
+// The palette of every colour map (spectrograms, pressure field, screen map): viridis,
+// perceptually uniform, so that levels read true and in grey too. A gnuplot command.
+inline constexpr const char* kPalette =
+    "set palette defined (0 '#440154', 1 '#482878', 2 '#3e4989', 3 '#31688e', 4 '#26828e', "
+    "5 '#1f9e89', 6 '#35b779', 7 '#6ece58', 8 '#b5de2b', 9 '#fde725')";
+
 }  // namespace whirl::cli

@@ -127,7 +127,7 @@ set view map
 set pm3d map corners2color c1
 set logscale cb
 set cbrange [{}:{}]
-set palette rgb 33,13,10
+{}
 set xrange [{}:{}]
 set yrange [0:{}]
 set key outside top horizontal
@@ -135,7 +135,7 @@ set key outside top horizontal
   '+' u 1:1:({}) w l lw 1.5 dt 2 lc rgb 'white' t '1X', \
   '+' u 1:(0.5*$1):({}) w l lw 1.5 dt 4 lc rgb 'gray' t '0.5X'{}
 )", gnuplot_quote(title), gnuplot_quote(fmt::format("amplitude of {} (log scale)", analysis.channel)),
-      amplitude_max * 1e-4, amplitude_max,
+      amplitude_max * 1e-4, amplitude_max, kPalette,
       s.speeds_hz.front(), top_speed, f_max, marks, amplitude_max, amplitude_max, ring_plots);
   render_plot(dir, "spectrogram", body);
 }

@@ -49,11 +49,40 @@ std::vector<int> ranks(const ScreenTable& table) {
   return rank;
 }
 
+// A number with `decimals` decimals, trailing zeros dropped ("0.250" -> "0.25", "3.0" -> "3").
+std::string fixed_trimmed(double x, int decimals) {
+  std::string text = fmt::format("{:.{}f}", x, decimals);
+  if (text.find('.') != std::string::npos) {
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+  }
+  return text == "-0" ? "0" : text;
+}
+
+// The tic labels of a dimension: numbers with the fewest decimals (up to 6) that keep every
+// label distinct, so a range 0.2:0.4:20 reads 0.2, 0.21, ... and a list reads as it was given.
+std::vector<std::string> tic_labels(const ScreenDimension& d) {
+  const bool numeric = std::all_of(d.shown.begin(), d.shown.end(),
+                                   [](const nlohmann::json& v) { return v.is_number(); });
+  std::vector<std::string> labels;
+  for (int decimals = 0; numeric && decimals <= 6; ++decimals) {
+    labels.clear();
+    for (const nlohmann::json& v : d.shown) labels.push_back(fixed_trimmed(v.get<double>(), decimals));
+    std::vector<std::string> sorted = labels;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) return labels;
+  }
+  labels.clear();
+  for (const nlohmann::json& v : d.shown) labels.push_back(show(v));
+  return labels;
+}
+
 // gnuplot tics "('2' 0, '3' 1, ...)" of a dimension's values at their indices.
 std::string tics(const ScreenDimension& d) {
   std::string t;
-  for (size_t i = 0; i < d.shown.size(); ++i)
-    t += fmt::format("{}{} {}", t.empty() ? "" : ", ", gnuplot_quote(show(d.shown[i])), i);
+  const std::vector<std::string> labels = tic_labels(d);
+  for (size_t i = 0; i < labels.size(); ++i)
+    t += fmt::format("{}{} {}", t.empty() ? "" : ", ", gnuplot_quote(labels[i]), i);
   return "(" + t + ")";
 }
 
@@ -177,11 +206,11 @@ set xtics {}
 {}set xrange [-0.5:{}]
 set yrange [-0.5:{}]
 set cblabel 'onset speed [Hz]  (S: stable to the top of the range, x: failed)'
-set palette rgb 33,13,10
+{}
 {}{}plot 'screen_map.dat' u 1:2:(0.5):(0.5):3 with boxxyerror fs solid 1.0 noborder lc palette notitle
 )", gnuplot_quote(case_name + ": onset of instability (best over the other swept values)"),
       gnuplot_quote(grid.dimensions()[xd].name), tics(grid.dimensions()[xd]), y_axis, nx - 0.5, ny - 0.5,
-      range, marks);
+      kPalette, range, marks);
   render_plot(dir, "screen_map", body);
 }
 

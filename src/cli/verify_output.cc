@@ -53,7 +53,7 @@ set ylabel 'frequency [Hz]'
 stats 'spectrogram.dat' u 4 nooutput
 set logscale cb
 set cbrange [STATS_max*1e-4:STATS_max]
-set palette rgb 33,13,10
+{}
 unset colorbox
 set yrange [0:{}]
 set view map
@@ -62,7 +62,7 @@ splot 'spectrogram.dat' u 1:3:($4 > 0 ? $4 : 1e-30) w pm3d t ''
 unset logscale cb
 unset view
 unset pm3d
-)", f_top) : "set title 'no spectrogram (run-up too short)'\nplot NaN notitle\n";
+)", kPalette, f_top) : "set title 'no spectrogram (run-up too short)'\nplot NaN notitle\n";
   // Equal margins so that the three speed axes line up.
   const std::string body = fmt::format(R"(set multiplot layout 3,1 title {}
 set lmargin at screen 0.1
