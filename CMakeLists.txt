@@ -8,6 +8,7 @@ option(WHIRL_BUILD_BENCH "Build the benchmarks" ON)
 option(WHIRL_WITH_MPI "Build MPI-distributed screening" OFF)
 option(WHIRL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(WHIRL_FUZZ "Build the case-reader fuzz target (clang, libFuzzer)" OFF)
+option(WHIRL_PYTHON "Build the Python module (pybind11) into build/python" OFF)
 option(WHIRL_NATIVE "Compile for this CPU (-march=native); binaries may not run on others" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -25,6 +26,7 @@ endif()
 if(WHIRL_NATIVE)
   add_compile_options(-march=native)
 endif()
+
 if(WHIRL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -42,15 +44,12 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
-# SuiteSparse 5 on Debian has neither a CMake config nor pkg-config files.
-find_path(SUITESPARSE_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
-foreach(lib klu amd colamd btf suitesparseconfig)
-  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
-  list(APPEND SUITESPARSE_LIBRARIES ${SUITESPARSE_${lib}_LIBRARY})
-endforeach()
+include(cmake/whirl_suitesparse.cmake)
+# Exported as whirl::suitesparse; an installed config sets its paths again (whirlConfig.cmake).
 add_library(whirl_suitesparse INTERFACE)
-target_include_directories(whirl_suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(whirl_suitesparse INTERFACE ${SUITESPARSE_LIBRARIES})
+set_target_properties(whirl_suitesparse PROPERTIES EXPORT_NAME suitesparse)
+target_include_directories(whirl_suitesparse SYSTEM INTERFACE $<BUILD_INTERFACE:${SUITESPARSE_INCLUDE_DIR}>)
+target_link_libraries(whirl_suitesparse INTERFACE $<BUILD_INTERFACE:${SUITESPARSE_LIBRARIES}>)
 
 if(WHIRL_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
@@ -59,7 +58,21 @@ endif()
 add_subdirectory(src)
 add_subdirectory(stability)
 add_subdirectory(transient)
+add_subdirectory(api)
 add_subdirectory(src/cli)
+include(cmake/install.cmake)
+if(WHIRL_PYTHON)
+  # Debian's python3 by default: the one apt's pybind11, numpy, pytest and matplotlib are for
+  # (a python3 earlier on PATH, e.g. pyenv's, lacks them); another: -DPython3_EXECUTABLE=...
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  # The static libraries go into the module: position-independent (the executables stay as they are).
+  set_target_properties(whirl_core whirl_stability whirl_transient whirl_api PROPERTIES
+    POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
 
 if(WHIRL_BUILD_TESTS)
   enable_testing()

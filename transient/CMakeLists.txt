@@ -5,7 +5,7 @@
 file(GLOB WHIRL_TRANSIENT_SOURCES CONFIGURE_DEPENDS *.cc)
 add_library(whirl_transient ${WHIRL_TRANSIENT_SOURCES})
 add_library(whirl::transient ALIAS whirl_transient)
-target_include_directories(whirl_transient PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(whirl_transient PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(whirl_transient PUBLIC whirl::core whirl::stability
   PRIVATE SUNDIALS::ida SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolklu

@@ -13,7 +13,7 @@
 #include "io/input_error.h"
 #include "list_option.h"
 #include "plot.h"
-#include "stability/bearing_analysis.h"
+#include "api/internal.h"
 
 namespace whirl::cli {
 namespace {
@@ -26,45 +26,6 @@ struct BearingOptions {
   double load = 0.0;
   double field_speed = 0.0;  // Hz; 0: the middle speed
 };
-
-// The film spec selected by --bearing and --film.
-// The film analysed and its name for titles: "BEARING" or "BEARING.inner|outer".
-struct SelectedFilm {
-  const FilmSpec& spec;
-  std::string name;
-};
-
-SelectedFilm select_film(const CaseSpec& spec, const BearingOptions& o) {
-  for (const BearingSpec& b : spec.bearings) {
-    if (!o.bearing.empty() && b.name != o.bearing) continue;
-    if (b.kind == BearingKind::kJournal) return {b.film, b.name};
-    if (b.kind == BearingKind::kFloatingRing) {
-      if (o.film == "inner") return {b.inner, b.name + ".inner"};
-      if (o.film == "outer") return {b.outer, b.name + ".outer"};
-      throw InputError(fmt::format("--film = '{}'; expected inner or outer", o.film));
-    }
-    if (!o.bearing.empty())
-      throw InputError(fmt::format("--bearing = '{}' is a linear bearing; expected a journal or "
-                                   "floating_ring bearing", o.bearing));
-  }
-  std::string names;
-  for (const BearingSpec& b : spec.bearings) names += (names.empty() ? "" : ", ") + b.name;
-  throw InputError(fmt::format("--bearing = '{}'; {}: expected one of the fluid-film bearings ({})",
-                               o.bearing, spec.file, names));
-}
-
-const char* status_name(BearingPointStatus s) {
-  switch (s) {
-    case BearingPointStatus::kConverged: return "converged";
-    case BearingPointStatus::kEccentricityLimit: return "eccentricity_limit";
-    case BearingPointStatus::kNotConverged: return "not_converged";
-  }
-  return "?";
-}
-
-nlohmann::json matrix_json(const Eigen::Matrix2d& m) {
-  return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}};
-}
 
 void write_coefficients(const CommandContext& context, const BearingAnalysisResult& result,
                         const std::string& title) {
@@ -171,39 +132,15 @@ set key below
 
 int run_bearing(const BearingOptions& o) {
   const CommandContext context(o.common);
-  const CaseSpec spec = context.read_case();
-  const SelectedFilm selected = select_film(spec, o);
-  const FilmSpec& film_spec = selected.spec;
-  const auto film = make_film_model(film_spec);
-
-  BearingAnalysisOptions options;
-  options.speeds_hz = parse_number_list("--speeds", o.speeds);
-  for (double s : options.speeds_hz)
+  const Case c = case_of(context.read_case());
+  BearingRequest request{o.bearing, o.film, parse_number_list("--speeds", o.speeds), o.load};
+  for (double s : request.speeds_hz)
     if (!(s > 0)) throw InputError(fmt::format("--speeds = '{}'; expected speeds > 0 Hz", o.speeds));
-  if (!(o.load > 0)) throw InputError(fmt::format("--load = {} N; expected > 0", o.load));
-  options.load = o.load;
-  if (spec.rotor.gravity.norm() > 0) options.load_direction = spec.rotor.gravity.normalized();
-
-  const BearingAnalysisResult result = analyze_bearing(*film, options);
-
-  nlohmann::json summary = {{"case", spec.name}, {"points", nlohmann::json::array()}};
-  for (const BearingPoint& p : result.points) {
-    nlohmann::json point = {{"speed_hz", p.speed_hz}, {"load_n", p.load_n},
-                            {"status", status_name(p.status)}};
-    if (p.status == BearingPointStatus::kConverged) {
-      point.update({{"eccentricity_ratio", p.eccentricity_ratio},
-                    {"attitude_angle_deg", p.attitude_angle_deg},
-                    {"sommerfeld_number", p.sommerfeld_number},
-                    {"max_pressure_pa", p.max_pressure_pa},
-                    {"friction_torque_nm", p.friction_torque_nm},
-                    {"stiffness", matrix_json(p.stiffness)},
-                    {"damping", matrix_json(p.damping)}});
-    } else {
-      point["message"] = p.message;
+  const BearingSweep sweep = bearing(c, request);
+  const BearingAnalysisResult& result = sweep.data().result;
+  for (const BearingPoint& p : result.points)
+    if (p.status != BearingPointStatus::kConverged)
       context.say(fmt::format("whirl: at {} Hz: {}", p.speed_hz, p.message));
-    }
-    summary["points"].push_back(point);
-  }
   if (!o.common.json && !o.common.quiet) {
     fmt::print("{:>10} {:>8} {:>9} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "speed[Hz]", "eps",
                "att[deg]", "S", "kyy[N/m]", "kzz[N/m]", "cyy[Ns/m]", "czz[Ns/m]");
@@ -215,25 +152,25 @@ int run_bearing(const BearingOptions& o) {
   }
   if (context.has_out()) {
     const std::string title =
-        fmt::format("{}: film of bearing {}, load {} N", spec.name, selected.name, o.load);
+        fmt::format("{}: film of bearing {}, load {} N", c.name(), sweep.film_name(), o.load);
     write_coefficients(context, result, title);
-    if (film_spec.model == FilmModelKind::kReynolds) {
+    if (sweep.data().spec.model == FilmModelKind::kReynolds) {
       const BearingPoint* chosen = nullptr;
       const double target = o.field_speed > 0 ? o.field_speed
-                                              : options.speeds_hz[options.speeds_hz.size() / 2];
+                                              : request.speeds_hz[request.speeds_hz.size() / 2];
       for (const BearingPoint& p : result.points)
         if (p.status == BearingPointStatus::kConverged &&
             (!chosen || std::abs(p.speed_hz - target) < std::abs(chosen->speed_hz - target)))
           chosen = &p;
       if (chosen)
-        write_pressure_field(context, *film, *chosen,
+        write_pressure_field(context, *sweep.data().film, *chosen,
                              fmt::format("{}: pressure at {:.5g} Hz, eccentricity ratio {:.3f}",
-                                         spec.name, chosen->speed_hz, chosen->eccentricity_ratio));
+                                         c.name(), chosen->speed_hz, chosen->eccentricity_ratio));
     } else {
       context.say("whirl: pressure-field plot only for model = reynolds");
     }
   }
-  context.finish("bearing", summary);
+  context.finish("bearing", nlohmann::json::parse(sweep.to_json()));
   return result.all_converged() ? kSuccess : kNumericalFailure;
 }
 

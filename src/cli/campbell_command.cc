@@ -1,9 +1,8 @@
 // whirl campbell CASE: Campbell diagram and damping map over [campbell].speeds with the
-// onset speed of instability.
+// onset speed of instability: campbell() of the API, its artifacts and messages.
 #include <fmt/format.h>
 
 #include "campbell_output.h"
-#include "case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "list_option.h"
@@ -18,16 +17,17 @@ struct CampbellCommandOptions {
 
 int run_campbell_command(const CampbellCommandOptions& o) {
   const CommandContext context(o.common);
-  const CaseSpec spec = context.read_case();
-  if (o.speeds.empty()) require_case_parts(spec, "campbell", {.campbell_speeds = true});
-  else parse_speed_list("--speeds", o.speeds);  // refused before the model is built
-  const Model model = build_model(spec);
-  const CampbellResult result = sweep_campbell(context, model, o.speeds);
-  nlohmann::json summary = campbell_json(result);
-  summary["case"] = spec.name;
-  if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", spec.name, describe_onset(result));
-  if (context.has_out()) write_campbell_artifacts(context, result, spec.name);
-  context.finish("campbell", summary);
+  const Case c = case_of(context.read_case());
+  CampbellRequest request;
+  if (!o.speeds.empty()) request.speeds_hz = parse_speed_list("--speeds", o.speeds);
+  request.threads = o.common.threads;
+  request.progress = campbell_progress(context);
+  const CampbellDiagram diagram = campbell(c, request);
+  context.end_progress();
+  const CampbellResult& result = diagram.data().result;
+  if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", c.name(), describe_onset(result));
+  if (context.has_out()) write_campbell_artifacts(context, result, c.name());
+  context.finish("campbell", nlohmann::json::parse(diagram.to_json()));
   int failed = 0;
   for (const SpeedStatus& s : result.status)
     if (!s.ok && ++failed <= 3) context.say("whirl: " + s.message);

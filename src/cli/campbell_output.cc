@@ -8,7 +8,6 @@
 #include <iterator>
 #include <fstream>
 
-#include "transient/steady_state_linearizer.h"
 #include "list_option.h"
 #include "plot.h"
 
@@ -23,12 +22,6 @@ int whirl_code(Whirl w) {
     case Whirl::kNone: return 2;
   }
   return 2;
-}
-
-nlohmann::json crossing_json(const Crossing& c) {
-  return {{"speed_hz", c.speed_hz}, {"frequency_hz", c.frequency_hz}, {"mode_id", c.mode_id},
-          {"to", to_string(c.to)}, {"refined", c.refined}, {"appeared", c.appeared},
-          {"label", to_string(c.label)}};
 }
 
 // ", conical" after a mode id, nothing for an unlabelled mode.
@@ -51,32 +44,8 @@ std::string csv_number(double x) { return std::isfinite(x) ? fmt::format("{}", x
 
 }  // namespace
 
-nlohmann::json campbell_json(const CampbellResult& result) {
-  nlohmann::json modes = nlohmann::json::array();
-  for (const TrackedMode& m : result.modes) {
-    nlohmann::json whirl = nlohmann::json::array(), labels = nlohmann::json::array();
-    for (Whirl w : m.whirl) whirl.push_back(to_string(w));
-    for (ModeLabel l : m.label) labels.push_back(to_string(l));
-    modes.push_back({{"id", m.id},
-                     {"frequency_hz", m.frequency_hz},
-                     {"real_part", m.real_part},
-                     {"damping_ratio", m.damping_ratio},
-                     {"log_decrement", m.log_decrement},
-                     {"whirl", whirl},
-                     {"label", to_string(dominant_label(m))},
-                     {"labels", labels}});
-  }
-  nlohmann::json crossings = nlohmann::json::array();
-  for (const Crossing& c : result.crossings) crossings.push_back(crossing_json(c));
-  nlohmann::json failures = nlohmann::json::array();
-  for (const SpeedStatus& s : result.status)
-    if (!s.ok) failures.push_back(s.message);
-  return {{"speeds_hz", result.speeds_hz},
-          {"modes", modes},
-          {"onset", result.onset ? crossing_json(*result.onset) : nlohmann::json(nullptr)},
-          {"onset_below_range", result.onset_below_range},
-          {"crossings", crossings},
-          {"failures", failures}};
+std::function<void(int, int)> campbell_progress(const CommandContext& context) {
+  return [&context](int done, int total) { context.progress(fmt::format("campbell: {}/{} speeds", done, total)); };
 }
 
 std::string describe_onset(const CampbellResult& result) {
@@ -100,15 +69,11 @@ std::string describe_onset(const CampbellResult& result) {
 
 CampbellResult sweep_campbell(const CommandContext& context, const Model& model,
                               const std::string& speeds_override) {
-  CampbellOptions options;
-  options.speeds_hz = speeds_override.empty() ? model.spec.campbell.speeds_hz
-                                              : parse_speed_list("--speeds", speeds_override);
-  options.modal.modes = model.spec.campbell.modes;
-  options.threads = context.options().threads;
-  options.progress = [&context](int done, int total) {
-    context.progress(fmt::format("campbell: {}/{} speeds", done, total));
-  };
-  CampbellResult result = run_campbell(make_linearizer(model, linearizer_options(model.spec.campbell)), options);
+  CampbellRequest request;
+  if (!speeds_override.empty()) request.speeds_hz = parse_speed_list("--speeds", speeds_override);
+  request.threads = context.options().threads;
+  request.progress = campbell_progress(context);
+  CampbellResult result = campbell_of_model(model, request).data().result;
   context.end_progress();
   return result;
 }

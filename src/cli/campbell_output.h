@@ -1,18 +1,19 @@
-// Writers of a Campbell sweep: the JSON keys of docs/design.md §5, a CSV series, and the Campbell
-// diagram and damping map drawn by gnuplot. Shared by campbell, verify and screen.
+// Writers of a Campbell sweep (its JSON is campbell_json, api/internal.h): a CSV series, and the
+// Campbell diagram and damping map drawn by gnuplot. Shared by campbell, verify and screen.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 
 #include "command_context.h"
-#include "model/model.h"
-#include "stability/campbell.h"
+#include "api/internal.h"
 
 namespace whirl::cli {
 
-nlohmann::json campbell_json(const CampbellResult& result);
+// The progress line of a Campbell sweep on the context: "campbell: 12/40 speeds".
+std::function<void(int, int)> campbell_progress(const CommandContext& context);
 
 // campbell.csv, campbell_modes.dat, campbell.{png,svg} (frequencies with 1X and 0.5X,
 // forward solid, backward dashed, onset marked) and damping.{png,svg} (damping ratio,

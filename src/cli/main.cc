@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
     return numerical_failure(e);
   } catch (const whirl::SteadyStateError& e) {
     return numerical_failure(e);
+  } catch (const whirl::NumericalError& e) {
+    return numerical_failure(e);
   } catch (const NumericalFailure& e) {
     return numerical_failure(e);
   } catch (const std::invalid_argument& e) {

@@ -2,7 +2,7 @@
 // onsets, orbits and histories.
 #include <fmt/format.h>
 
-#include "case_requirements.h"
+#include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "list_option.h"

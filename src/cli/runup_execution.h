@@ -5,9 +5,7 @@
 #include <optional>
 
 #include "command_context.h"
-#include "model/model.h"
-#include "transient/onset_detection.h"
-#include "transient/runup.h"
+#include "api/internal.h"
 
 namespace whirl::cli {
 

@@ -22,50 +22,6 @@ std::vector<std::string> ring_speed_channels(const Recording& r) {
 
 }  // namespace
 
-nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis) {
-  nlohmann::json onsets = nlohmann::json::array(), events = nlohmann::json::array();
-  if (analysis) {
-    for (const WhirlEvent& e : analysis->events) {
-      const nlohmann::json event = {{"kind", to_string(e.kind)}, {"speed_hz", e.speed_hz},
-                                    {"time_s", e.time_s},        {"frequency_hz", e.frequency_hz},
-                                    {"amplitude", e.amplitude},  {"channel", e.channel}};
-      events.push_back(event);
-      if (e.kind == WhirlEventKind::kOnset)
-        onsets.push_back({{"speed_hz", e.speed_hz}, {"time_s", e.time_s},
-                          {"frequency_hz", e.frequency_hz}, {"channel", e.channel}});
-    }
-  }
-  const RunupStatistics& s = result.statistics;
-  nlohmann::json summary = {
-      {"status", to_string(result.status)},
-      {"message", result.message},
-      {"end_time_s", result.end_time},
-      {"onsets", onsets},
-      {"events", events},
-      {"steps", s.steps},
-      {"statistics",
-       {{"steps", s.steps},
-        {"residual_evaluations", s.residual_evaluations},
-        {"jacobian_evaluations", s.jacobian_evaluations},
-        {"error_test_failures", s.error_test_failures},
-        {"nonlinear_iterations", s.nonlinear_iterations},
-        {"nonlinear_convergence_failures", s.nonlinear_convergence_failures},
-        {"massless_iterations", s.massless_iterations},
-        {"massless_balances", s.massless_balances},
-        {"massless_jacobians", s.massless_jacobians},
-        {"velocity_tolerance_frequency_rad_s", s.velocity_tolerance_frequency},
-        {"unknowns", s.unknowns},
-        {"linear_solver", s.sparse ? "klu" : "dense"}}},
-      {"wall_time_s", result.wall_time_s},
-      {"files", result.files}};
-  if (result.film_closed)
-    summary["film_closed"] = {{"time_s", result.film_closed->time},
-                              {"speed_hz", result.film_closed->speed_hz},
-                              {"bearing", result.film_closed->bearing},
-                              {"eccentricity_ratio", result.film_closed->eccentricity_ratio}};
-  return summary;
-}
-
 void write_spectrogram(const CommandContext& context, const RunupResult& result,
                        const RunupAnalysis& analysis, const std::string& title,
                        const std::string& extra_marks) {

@@ -1,4 +1,4 @@
-// Writers of a run-up: the JSON keys of docs/design.md §5, the spectrogram data, and the plots
+// Writers of a run-up (its JSON is runup_json, api/internal.h): the spectrogram data, and the plots
 // (spectrogram with 1X, 0.5X and ring-speed overlays and onsets; orbits with the clearance
 // circle; eccentricity and ring-speed histories). Shared by runup and verify.
 #pragma once
@@ -9,13 +9,9 @@
 #include <vector>
 
 #include "command_context.h"
-#include "model/model.h"
-#include "transient/onset_detection.h"
-#include "transient/runup.h"
+#include "api/internal.h"
 
 namespace whirl::cli {
-
-nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
 
 // spectrogram.dat and spectrogram.{png,svg}; extra_marks are gnuplot commands drawn on top
 // (verify marks the linear onset there).

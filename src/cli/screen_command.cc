@@ -6,7 +6,7 @@
 #include <chrono>
 #include <optional>
 
-#include "case_requirements.h"
+#include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "screen_designs.h"

@@ -2,7 +2,7 @@
 // subsynchronous whirl in the nonlinear run-up? Exit code 1 when it does not.
 #include <fmt/format.h>
 
-#include "case_requirements.h"
+#include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "stop_signal.h"

@@ -13,10 +13,6 @@
 namespace whirl::cli {
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 // The mode whose onset is compared, or else the least damped one.
 int critical_mode(const CampbellResult& c) {
   if (c.onset) return c.onset->mode_id;
@@ -111,18 +107,7 @@ VerifyReport verify_model(const CommandContext& context, const Model& model) {
   options.tolerance = spec.verify.tolerance;
   const VerifyResult& v = report.outcome = compare_onsets(campbell, run.result, analysis, options);
 
-  report.summary = {{"case", spec.name},
-                    {"linear_onset_speed_hz", optional_json(v.linear_speed_hz)},
-                    {"runup_onset_speed_hz", optional_json(v.runup_speed_hz)},
-                    {"linear_frequency_hz", optional_json(v.linear_frequency_hz)},
-                    {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
-                    {"relative_difference", std::isnan(v.relative_difference)
-                                                ? nlohmann::json(nullptr)
-                                                : nlohmann::json(v.relative_difference)},
-                    {"tolerance", spec.verify.tolerance},
-                    {"agree", v.agree},
-                    {"campbell", campbell_json(campbell)},
-                    {"runup", runup_json(run.result, analysis)}};
+  report.summary = verify_json(spec, v, campbell, run.result, analysis);
   if (context.has_out()) {
     write_campbell_artifacts(context, campbell, spec.name);
     if (analysis) write_spectrogram(context, run.result, *analysis, spec.name + ": run-up spectrogram");

@@ -3,7 +3,7 @@
 file(GLOB WHIRL_READER_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/io/*.cc ${PROJECT_SOURCE_DIR}/src/units/*.cc)
 add_executable(case_reader_fuzz case_reader_fuzz.cc ${WHIRL_READER_SOURCES})
-target_include_directories(case_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(case_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(case_reader_fuzz PRIVATE Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus)
 set(WHIRL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined

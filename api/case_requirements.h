@@ -7,7 +7,7 @@
 
 #include "io/case_spec.h"
 
-namespace whirl::cli {
+namespace whirl {
 
 struct CaseNeeds {
   bool runup = false;            // a [runup] table
@@ -17,4 +17,4 @@ struct CaseNeeds {
 // Throws InputError "<file>: missing table [runup]; expected ..." naming each missing part.
 void require_case_parts(const CaseSpec& spec, const std::string& command, CaseNeeds needs);
 
-}  // namespace whirl::cli
+}  // namespace whirl

@@ -1,5 +1,5 @@
 // The tables a command needs, named with the file when missing.
-#include "case_requirements.h"
+#include "api/case_requirements.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 
 #include "io/input_error.h"
 
-namespace whirl::cli {
+namespace whirl {
 
 void require_case_parts(const CaseSpec& spec, const std::string& command, CaseNeeds needs) {
   std::vector<std::string> problems;
@@ -23,4 +23,4 @@ void require_case_parts(const CaseSpec& spec, const std::string& command, CaseNe
   if (!problems.empty()) throw InputError(problems);
 }
 
-}  // namespace whirl::cli
+}  // namespace whirl

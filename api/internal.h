@@ -1,0 +1,74 @@
+// What the public API (include/whirl/) hides: the data behind its opaque results, the
+// analyses on a built Model, and the JSON documents of docs/design.md §5. Not installed:
+// the CLI (src/cli) and the Python module use it to draw their artifacts.
+#pragma once
+
+#include <whirl/whirl.h>
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "api/numerical_errors.h"
+#include "film/film_model.h"
+#include "io/case_spec.h"
+#include "model/model.h"
+#include "stability/bearing_analysis.h"
+#include "stability/campbell.h"
+#include "transient/onset_detection.h"
+#include "transient/runup.h"
+#include "transient/verify_onsets.h"
+
+namespace whirl {
+
+struct Case::Data {
+  CaseSpec spec;
+  const Model& model() const;  // built on first use, once for all copies and threads
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::unique_ptr<Model> model_;
+};
+
+// The Case of a spec already read (the CLI reads it itself, to check --out first).
+Case case_of(CaseSpec spec);
+
+struct CampbellDiagram::Data {
+  std::string case_name;
+  CampbellResult result;
+  std::vector<ModeCurve> modes;
+  std::optional<CrossingPoint> onset;
+  std::vector<CrossingPoint> crossings;
+  std::vector<std::string> failures;
+};
+
+struct RunupRecord::Data {
+  std::string case_name;
+  RunupResult result;
+  std::optional<RunupAnalysis> analysis;  // absent when the recording is too short
+  std::vector<WhirlEventValue> events;
+};
+
+struct BearingSweep::Data {
+  std::string case_name;
+  std::string film_name;
+  FilmSpec spec;
+  std::shared_ptr<const FilmModel> film;
+  BearingAnalysisResult result;
+  std::vector<BearingPointValue> points;
+};
+
+// The Campbell sweep of a model (request speeds, else the case's), linearized as the case says.
+CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& request);
+// The run-up of a model from its equilibrium at the start speed, and its analysis.
+RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request);
+
+nlohmann::json campbell_json(const CampbellResult& result);
+nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
+// The verify summary with the campbell and runup parts.
+nlohmann::json verify_json(const CaseSpec& spec, const VerifyResult& v, const CampbellResult& campbell,
+                           const RunupResult& runup, const RunupAnalysis* analysis);
+
+}  // namespace whirl

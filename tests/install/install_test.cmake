@@ -1,0 +1,35 @@
+# ctest InstallConsumer: cmake --install of the build into a fresh prefix, then the consumer
+# project (tests/install/consumer) configured against it, built and run on the Laval case;
+# its onset must equal the one of `whirl campbell --json` on the same speeds.
+# Run with -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DWHIRL_EXE=.
+set(speeds 100 150 200 250 300 350 400 450 500)
+file(REMOVE_RECURSE ${WORK_DIR})
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGV}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+foreach(file include/whirl/whirl.h lib/cmake/whirl/whirlConfig.cmake lib/cmake/whirl/whirlConfigVersion.cmake)
+  if(NOT EXISTS ${WORK_DIR}/prefix/${file})
+    message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/consumer -B ${WORK_DIR}/consumer
+  -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
+run(${WORK_DIR}/consumer/onset ${SOURCE_DIR}/cases/laval_circular.toml ${speeds})
+set(consumer "${out}")
+string(REPLACE ";" "," list "${speeds}")
+run(${WHIRL_EXE} campbell ${SOURCE_DIR}/cases/laval_circular.toml --speeds ${list} --json --quiet)
+string(JSON speed GET "${out}" onset speed_hz)
+string(JSON frequency GET "${out}" onset frequency_hz)
+# The same %.6g text as the consumer prints.
+execute_process(COMMAND printf "onset %.6g Hz, whirl at %.6g Hz" ${speed} ${frequency} OUTPUT_VARIABLE expected)
+string(FIND "${consumer}" "${expected}" found)
+if(found EQUAL -1)
+  message(FATAL_ERROR "consumer printed '${consumer}', expected '${expected}' (whirl campbell --json)")
+endif()
+message(STATUS "consumer: ${consumer}")
