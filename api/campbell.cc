@@ -68,9 +68,7 @@ CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& req
   options.progress = request.progress;
   auto data = std::make_shared<CampbellDiagram::Data>();
   data->case_name = model.spec.name;
-  data->result = numerical_errors_named("campbell sweep", [&] {
-    return run_campbell(make_linearizer(model, linearizer_options(model.spec.campbell)), options);
-  });
+  data->result = run_campbell(make_linearizer(model, linearizer_options(model.spec.campbell)), options);
   const CampbellResult& r = data->result;
   for (const TrackedMode& m : r.modes) data->modes.push_back(mode_curve(m));
   if (r.onset) data->onset = crossing_point(*r.onset);
@@ -84,7 +82,7 @@ CampbellDiagram campbell(const Case& c, const CampbellRequest& request) {
   if (request.speeds_hz.empty()) require_case_parts(c.data().spec, "campbell", {.campbell_speeds = true});
   check_request_speeds(request.speeds_hz);
   if (request.threads < 1) throw InputError(fmt::format("threads = {}; expected >= 1", request.threads));
-  return campbell_of_model(c.data().model(), request);
+  return numerical_errors_named("campbell sweep", [&] { return campbell_of_model(c.data().model(), request); });
 }
 
 CampbellDiagram::CampbellDiagram(std::shared_ptr<const Data> data) : data_(std::move(data)) {}

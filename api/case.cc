@@ -20,6 +20,7 @@ Case::Case(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
 const std::string& Case::name() const { return data_->spec.name; }
 const std::string& Case::file() const { return data_->spec.file; }
 const std::vector<std::string>& Case::notes() const { return data_->spec.notes; }
+const std::vector<std::string>& Case::overrides() const { return data_->overrides; }
 
 Case case_of(CaseSpec spec) {
   auto data = std::make_shared<Case::Data>();
@@ -28,7 +29,10 @@ Case case_of(CaseSpec spec) {
 }
 
 Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
-  return case_of(read_case(path, overrides));
+  auto data = std::make_shared<Case::Data>();
+  data->spec = read_case(path, overrides);
+  data->overrides = overrides;
+  return Case(std::move(data));
 }
 
 }  // namespace whirl

@@ -17,6 +17,7 @@
 #include "model/model.h"
 #include "stability/bearing_analysis.h"
 #include "stability/campbell.h"
+#include "stability/screen_design.h"
 #include "transient/onset_detection.h"
 #include "transient/runup.h"
 #include "transient/verify_onsets.h"
@@ -25,6 +26,7 @@ namespace whirl {
 
 struct Case::Data {
   CaseSpec spec;
+  std::vector<std::string> overrides;
   const Model& model() const;  // built on first use, once for all copies and threads
 
  private:
@@ -61,12 +63,20 @@ struct BearingSweep::Data {
 };
 
 // The Campbell sweep of a model (request speeds, else the case's), linearized as the case says.
+// These two let the core's exceptions through (the public functions translate them).
 CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& request);
 // The run-up of a model from its equilibrium at the start speed, and its analysis.
 RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request);
 
 nlohmann::json campbell_json(const CampbellResult& result);
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
+// One screen design: the case file read with the overrides, its Campbell sweep on one thread
+// and its margins (design_margins); its own failure is in the result (kFailed, kInvalid).
+ScreenDesignResult evaluate_design(const std::string& case_file, const std::vector<std::string>& overrides);
+// A screen design's keys: status, message, stable, onset_speed_hz, min_damping_ratio,
+// min_damping_speed_hz, wall_time_s and, for a swept design, onset_frequency_hz,
+// onset_mode_id, onset_below_range, speeds_hz and min_damping_curve (null for none).
+nlohmann::json design_result_json(const ScreenDesignResult& result);
 // The verify summary with the campbell and runup parts.
 nlohmann::json verify_json(const CaseSpec& spec, const VerifyResult& v, const CampbellResult& campbell,
                            const RunupResult& runup, const RunupAnalysis* analysis);

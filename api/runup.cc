@@ -45,7 +45,7 @@ RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request
     };
   RunupRecord::Data data;
   data.case_name = model.spec.name;
-  data.result = numerical_errors_named("run-up", [&] { return run_runup(model, options); });
+  data.result = run_runup(model, options);
   if (data.result.status != RunupStatus::kCompleted)
     tell(request, fmt::format("run-up {}: {}", to_string(data.result.status), data.result.message));
   try {
@@ -59,7 +59,8 @@ RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request
 
 RunupRecord runup(const Case& c, const RunupRequest& request) {
   require_case_parts(c.data().spec, "runup", {.runup = true});
-  return RunupRecord(std::make_shared<const RunupRecord::Data>(runup_of_model(c.data().model(), request)));
+  return RunupRecord(std::make_shared<const RunupRecord::Data>(
+      numerical_errors_named("run-up", [&] { return runup_of_model(c.data().model(), request); })));
 }
 
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis) {

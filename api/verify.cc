@@ -33,8 +33,11 @@ Verification verify(const Case& c, const VerifyRequest& request) {
   const CaseSpec& spec = c.data().spec;
   require_case_parts(spec, "verify", {.runup = true, .campbell_speeds = request.campbell.speeds_hz.empty()});
   const Model& model = c.data().model();
-  CampbellDiagram diagram = campbell_of_model(model, request.campbell);
-  auto run = std::make_shared<const RunupRecord::Data>(runup_of_model(model, request.runup));
+  CampbellDiagram diagram = numerical_errors_named("verify: campbell sweep", [&] {
+    return campbell_of_model(model, request.campbell);
+  });
+  auto run = std::make_shared<const RunupRecord::Data>(
+      numerical_errors_named("verify: run-up", [&] { return runup_of_model(model, request.runup); }));
   const RunupAnalysis* analysis = run->analysis ? &*run->analysis : nullptr;
   const VerifyResult v = compare_onsets(diagram.data().result, run->result, analysis,
                                         VerifyOptions{spec.verify.tolerance});

@@ -135,6 +135,17 @@ PYBIND11_MODULE(whirl, m) {
           return modes(c, speed_hz);
         },
         py::arg("case"), py::arg("speed_hz"), "Eigenvalues of the linearized system at one speed.");
+  m.def("screen",
+        [](const Case& c, const py::list& designs, int threads) {
+          ScreenRequest request;
+          for (const py::handle& d : designs) request.designs.push_back(override_texts(d));
+          request.threads = threads;
+          const py::gil_scoped_release release;
+          return screen(c, request);
+        },
+        py::arg("case"), py::arg("designs"), py::arg("threads") = 1,
+        "Screens designs, each overrides on the case ({key: value} or 'KEY=VALUE' strings), by\n"
+        "the Campbell sweep of the case's speeds; .designs in order, .ranking best first.");
   m.def("runup", &run_runup, py::arg("case"), py::arg("output_dir") = py::none(),
         "The nonlinear run-up of the case's [runup] from the equilibrium at its start speed, its\n"
         "spectrogram and whirl onsets (output_dir: stream runup.csv there). Ctrl-C stops it and\n"

@@ -127,6 +127,18 @@ void bind_runup_and_verify(py::module_& m) {
       .def_readonly("campbell", &Verification::campbell, "The Campbell sweep.")
       .def_readonly("runup", &Verification::runup, "The run-up.")
       .def("to_json", &Verification::to_json, "The JSON of `whirl verify --json`.");
+  py::class_<ScreenDesignValue>(m, "ScreenDesign", "One screened design.")
+      .def_readonly("overrides", &ScreenDesignValue::overrides, "Its 'KEY=VALUE' overrides.")
+      .def_readonly("status", &ScreenDesignValue::status, "'ok', 'failed' or 'invalid'.")
+      .def_readonly("message", &ScreenDesignValue::message, "Why it failed.")
+      .def_readonly("stable", &ScreenDesignValue::stable, "No onset in the speed range.")
+      .def_readonly("onset_speed_hz", &ScreenDesignValue::onset_speed_hz, "Hz or None.")
+      .def_readonly("min_damping_ratio", &ScreenDesignValue::min_damping_ratio, "Over modes and speeds, or None.")
+      .def_readonly("min_damping_speed_hz", &ScreenDesignValue::min_damping_speed_hz, "Hz or None.");
+  py::class_<ScreenReport>(m, "Screen", "Screened designs (whirl.screen).")
+      .def_readonly("designs", &ScreenReport::designs, "In the order given.")
+      .def_readonly("ranking", &ScreenReport::ranking, "Design indices, best first.")
+      .def("to_json", &ScreenReport::to_json, "designs with the CLI's design keys, and the ranking.");
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ class Case {
   const std::string& file() const;
   // What the reader noted without refusing (e.g. keys of another run-up profile ignored).
   const std::vector<std::string>& notes() const;
+  // The overrides it was read with (screen() reads each design from the file with them).
+  const std::vector<std::string>& overrides() const;
   const Data& data() const { return *data_; }
 
  private:

@@ -1,4 +1,5 @@
-// whirl's C++ API: read a case, then run its analyses; every result gives the JSON of the
+// whirl's C++ API: read a case, then run its analyses (campbell, bearing, modes, runup,
+// verify, screen); every result gives the JSON of the
 // matching CLI command (to_json). Errors: InputError and NumericalError (whirl/errors.h).
 #pragma once
 
@@ -10,6 +11,7 @@
 #include "whirl/errors.h"
 #include "whirl/modes.h"
 #include "whirl/runup.h"
+#include "whirl/screen.h"
 #include "whirl/verify.h"
 
 namespace whirl {

@@ -10,7 +10,6 @@
 #include "command_context.h"
 #include "commands.h"
 #include "screen_designs.h"
-#include "screen_evaluation.h"
 #include "screen_json.h"
 #include "screen_lock.h"
 #include "screen_output.h"

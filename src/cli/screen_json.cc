@@ -7,11 +7,6 @@
 namespace whirl::cli {
 namespace {
 
-template <class T>
-nlohmann::json optional_json(const std::optional<T>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 std::optional<double> optional_number(const nlohmann::json& object, const char* key) {
   const auto it = object.find(key);
   if (it == object.end() || !it->is_number()) return std::nullopt;
@@ -25,27 +20,6 @@ DesignStatus status_from_string(const std::string& text) {
 }
 
 }  // namespace
-
-nlohmann::json design_result_json(const ScreenDesignResult& r) {
-  nlohmann::json j = {{"status", to_string(r.status)},
-                      {"message", r.message},
-                      {"stable", r.stable},
-                      {"onset_speed_hz", optional_json(r.onset_speed_hz)},
-                      {"min_damping_ratio", optional_json(r.min_damping_ratio)},
-                      {"min_damping_speed_hz", optional_json(r.min_damping_speed_hz)},
-                      {"wall_time_s", r.wall_time_s}};
-  if (r.swept) {
-    nlohmann::json curve = nlohmann::json::array();
-    for (double z : r.min_damping_curve)
-      curve.push_back(std::isnan(z) ? nlohmann::json(nullptr) : nlohmann::json(z));
-    j["onset_frequency_hz"] = optional_json(r.onset_frequency_hz);
-    j["onset_mode_id"] = optional_json(r.onset_mode_id);
-    j["onset_below_range"] = r.onset_below_range;
-    j["speeds_hz"] = r.speeds_hz;
-    j["min_damping_curve"] = curve;
-  }
-  return j;
-}
 
 ScreenDesignResult design_result_from_json(const nlohmann::json& o) {
   ScreenDesignResult r;

@@ -6,14 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "screen_designs.h"
+#include "api/internal.h"
 #include "stability/screen_design.h"
 
 namespace whirl::cli {
 
-// The result's keys: status, message, stable, onset_speed_hz, min_damping_ratio,
-// min_damping_speed_hz, wall_time_s and, for a swept design, onset_frequency_hz,
-// onset_mode_id, onset_below_range, speeds_hz and min_damping_curve (null for none).
-nlohmann::json design_result_json(const ScreenDesignResult& result);
+// design_result_json (api/internal.h) writes a result.
 
 // The inverse of design_result_json (keys it does not know are ignored).
 ScreenDesignResult design_result_from_json(const nlohmann::json& object);

@@ -79,3 +79,14 @@ def test_ctrl_c_stops_a_runup_keeping_what_was_computed(whirl):
     assert partial.status == "interrupted"
     assert 0 < partial.end_time_s < 4.2
     assert len(partial.time_s) > 1 and partial.time_s[-1] == pytest.approx(partial.end_time_s, abs=1e-4)
+
+
+def test_screen_equals_campbell_per_design(whirl):
+    case = whirl.load_case(LAVAL, overrides={"campbell.speeds": [150, 200, 250, 300, 350, 400]})
+    designs = [{"bearings.0.film.profile": {"lobes": 3, "amplitude": a}} for a in (0.0, 0.2)]
+    report = whirl.screen(case, designs + [{"bearings.0.film.grid": [1, 1]}], threads=2)
+    assert [d.status for d in report.designs] == ["ok", "ok", "invalid"]
+    for design, overrides in zip(report.designs, designs):
+        alone = whirl.campbell(whirl.load_case(LAVAL, overrides={**overrides, "campbell.speeds": [150, 200, 250, 300, 350, 400]}))
+        assert design.onset_speed_hz == (alone.onset.speed_hz if alone.onset else None)
+    assert report.ranking[-1] == 2
