@@ -1,5 +1,5 @@
 // The Campbell diagram and damping map of a case over a speed list, with the onset speed
-// of instability (docs/design.md §4.6).
+// of instability (docs/design.md §4.7).
 #pragma once
 
 #include <functional>

@@ -1,5 +1,5 @@
 // A screen of designs: each a set of overrides on the case, swept by its Campbell speeds,
-// ranked by stability margin (stable first, then by onset speed; docs/screening.md).
+// ranked by stability margin (stable first, then by onset speed; docs/design.md §4.10).
 #pragma once
 
 #include <optional>

@@ -1,5 +1,5 @@
 // Does the linear onset of instability (Campbell sweep) match the onset of subsynchronous
-// whirl in the nonlinear run-up (docs/design.md §4.9)?
+// whirl in the nonlinear run-up (docs/design.md §4.10)?
 #pragma once
 
 #include <optional>
