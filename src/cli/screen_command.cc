@@ -6,11 +6,10 @@
 #include <chrono>
 #include <optional>
 
-#include "case_requirements.h"
+#include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
 #include "screen_designs.h"
-#include "screen_evaluation.h"
 #include "screen_json.h"
 #include "screen_lock.h"
 #include "screen_output.h"

@@ -13,10 +13,6 @@
 namespace whirl::cli {
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 // The mode whose onset is compared, or else the least damped one.
 int critical_mode(const CampbellResult& c) {
   if (c.onset) return c.onset->mode_id;
@@ -53,7 +49,7 @@ set ylabel 'frequency [Hz]'
 stats 'spectrogram.dat' u 4 nooutput
 set logscale cb
 set cbrange [STATS_max*1e-4:STATS_max]
-set palette rgb 33,13,10
+{}
 unset colorbox
 set yrange [0:{}]
 set view map
@@ -62,7 +58,7 @@ splot 'spectrogram.dat' u 1:3:($4 > 0 ? $4 : 1e-30) w pm3d t ''
 unset logscale cb
 unset view
 unset pm3d
-)", f_top) : "set title 'no spectrogram (run-up too short)'\nplot NaN notitle\n";
+)", kPalette, f_top) : "set title 'no spectrogram (run-up too short)'\nplot NaN notitle\n";
   // Equal margins so that the three speed axes line up.
   const std::string body = fmt::format(R"(set multiplot layout 3,1 title {}
 set lmargin at screen 0.1
@@ -111,18 +107,7 @@ VerifyReport verify_model(const CommandContext& context, const Model& model) {
   options.tolerance = spec.verify.tolerance;
   const VerifyResult& v = report.outcome = compare_onsets(campbell, run.result, analysis, options);
 
-  report.summary = {{"case", spec.name},
-                    {"linear_onset_speed_hz", optional_json(v.linear_speed_hz)},
-                    {"runup_onset_speed_hz", optional_json(v.runup_speed_hz)},
-                    {"linear_frequency_hz", optional_json(v.linear_frequency_hz)},
-                    {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
-                    {"relative_difference", std::isnan(v.relative_difference)
-                                                ? nlohmann::json(nullptr)
-                                                : nlohmann::json(v.relative_difference)},
-                    {"tolerance", spec.verify.tolerance},
-                    {"agree", v.agree},
-                    {"campbell", campbell_json(campbell)},
-                    {"runup", runup_json(run.result, analysis)}};
+  report.summary = verify_json(spec, v, campbell, run.result, analysis);
   if (context.has_out()) {
     write_campbell_artifacts(context, campbell, spec.name);
     if (analysis) write_spectrogram(context, run.result, *analysis, spec.name + ": run-up spectrogram");
