@@ -12,9 +12,19 @@
 namespace whirl {
 namespace {
 
+// outer_loads: the outer film's loads at outer_state, the last state it was solved at.
 struct FloatingRingWorkspace final : BearingWorkspace {
   std::unique_ptr<FilmWorkspace> inner, outer;
+  bool outer_known = false;
+  FilmKinematics outer_state;
+  FilmLoads outer_loads;
 };
+
+bool same_state(const FilmKinematics& a, const FilmKinematics& b) {
+  return a.eccentricity == b.eccentricity && a.eccentricity_rate == b.eccentricity_rate &&
+         a.omega_inner == b.omega_inner && a.omega_outer == b.omega_outer &&
+         a.angle_inner == b.angle_inner && a.angle_outer == b.angle_outer;
+}
 
 }  // namespace
 
@@ -82,7 +92,16 @@ BearingOutput FloatingRingBearing::evaluate(const BearingInput& in, BearingWorks
   ko.omega_inner = in.ring_speed;
   ko.angle_inner = in.ring_angle;
   const FilmLoads li = evaluate_film(*inner_, ki, *w.inner, where_inner_);
-  const FilmLoads lo = evaluate_film(*outer_, ko, *w.outer, where_outer_);
+  // The outer film sees only the ring: the difference columns of the journal's position and
+  // velocity (Bearing::coefficients) leave its state bit for bit unchanged, and its loads are
+  // reused rather than solved again (docs/numerics.md, "Floating rings: the outer film reused").
+  if (!w.outer_known || !same_state(ko, w.outer_state)) {
+    w.outer_known = false;
+    w.outer_loads = evaluate_film(*outer_, ko, *w.outer, where_outer_);
+    w.outer_state = ko;
+    w.outer_known = true;
+  }
+  const FilmLoads& lo = w.outer_loads;
 
   BearingOutput out;
   out.force.head<2>() = li.force_on_inner;

@@ -108,6 +108,51 @@ TEST(FloatingRingBearing, EachFilmSeesItsOwnKinematics) {
   EXPECT_EQ(r.outer->angle_outer, 0.0);
 }
 
+// A film that counts its solves, with the loads of RecordingFilm.
+class CountingFilm final : public FilmModel {
+ public:
+  CountingFilm(FilmSpec spec, double k, std::shared_ptr<int> calls)
+      : film_(spec, k, std::make_shared<FilmKinematics>()), calls_(std::move(calls)) {}
+  FilmLoads compute(const FilmKinematics& kin, FilmWorkspace& ws) const override {
+    ++*calls_;
+    return film_.compute(kin, ws);
+  }
+  std::unique_ptr<FilmWorkspace> make_workspace() const override { return film_.make_workspace(); }
+  const FilmSpec& spec() const override { return film_.spec(); }
+
+ private:
+  RecordingFilm film_;
+  std::shared_ptr<int> calls_;
+};
+
+// The difference columns of the journal's position and velocity leave the outer film's
+// state unchanged: of coefficients()' 18 evaluations the outer film is solved for the first
+// and for the 10 that move the ring (its position, velocity and speed), and the columns are
+// still those of the linear made-up films (F_inner = -k_i (q_j - q_r) - 1e-3 k_i (v_j - v_r)).
+TEST(FloatingRingBearing, OuterFilmSolvedAgainOnlyWhenTheRingMoves) {
+  const auto inner_calls = std::make_shared<int>(0), outer_calls = std::make_shared<int>(0);
+  const FloatingRingBearing b("turbine", std::make_unique<CountingFilm>(inner_film(), 1e6, inner_calls),
+                              std::make_unique<CountingFilm>(outer_film(), 3e5, outer_calls), 3e-3, 1e-12);
+  auto ws = b.make_workspace();
+  const BearingCoefficients c = b.coefficients(some_state(), *ws);
+  EXPECT_EQ(*inner_calls, 18);
+  EXPECT_EQ(*outer_calls, 11);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_NEAR(c.stiffness(j, j), 1e6, 1e-6 * 1e6);
+    EXPECT_NEAR(c.stiffness(2 + j, j), -1e6, 1e-6 * 1e6);  // the ring carries -F_inner
+    EXPECT_NEAR(c.stiffness(2 + j, 2 + j), 1e6 + 3e5, 1e-6 * 1e6);
+    EXPECT_NEAR(c.damping(2 + j, j), -1e3, 1e-6 * 1e3);
+  }
+  // A moved ring solves the outer film again; the same state again does not.
+  BearingInput moved = some_state();
+  moved.position(2) += 1e-7;
+  const int before = *outer_calls;
+  const BearingOutput out = b.evaluate(moved, *ws);
+  EXPECT_EQ(*outer_calls, before + 1);
+  EXPECT_EQ(b.evaluate(moved, *ws).force, out.force);
+  EXPECT_EQ(*outer_calls, before + 1);
+}
+
 TEST(FloatingRingBearing, LoadsOnShaftAndRingBalanceTheHousing) {
   const Recorded r;
   const FloatingRingBearing b = recording_bearing(r);
