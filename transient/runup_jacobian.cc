@@ -148,7 +148,9 @@ void RunupJacobian::assemble(double cj, const ModelState& s, ModelWorkspace& ws)
   const Model& model = dae_.model();
   for (std::size_t b = 0; b < model.bearings.size(); ++b) {
     const BearingPlacement& bp = model.bearings[b];
-    const BearingCoefficients c = bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b]);
+    // A Newton matrix: forward differences suffice (Bearing::coefficients).
+    const BearingCoefficients c =
+        bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], Differences::kForward);
     const BearingBlock& blk = blocks_[b];
     for (int a = 0; a < blk.outputs; ++a) {
       for (int j = 0; j < blk.inputs; ++j) {

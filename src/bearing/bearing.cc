@@ -35,7 +35,8 @@ std::unique_ptr<FilmModel> film_of(const BearingSpec& spec, const FilmSpec& film
 
 }  // namespace
 
-BearingCoefficients Bearing::coefficients(const BearingInput& in, BearingWorkspace& ws) const {
+BearingCoefficients Bearing::coefficients(const BearingInput& in, BearingWorkspace& ws,
+                                          Differences differences) const {
   const int n = num_positions();
   const bool ring = has_ring();
   const std::vector<double> c = clearances();
@@ -54,9 +55,14 @@ BearingCoefficients Bearing::coefficients(const BearingInput& in, BearingWorkspa
   // A profile of n lobes on the ring varies as cos(n theta): truncation ~ (n 1e-4)^2.
   const double ha = 1e-4;
 
+  // Forward differences start from the state itself (evaluated first, so that a floating
+  // ring's outer film is solved there and reused by the journal's columns).
+  const bool forward = differences == Differences::kForward;
+  const Eigen::VectorXd base = forward ? outputs(evaluate(in, ws), n, ring) : Eigen::VectorXd();
   const auto column = [&](auto perturb, double step) {
     BearingInput plus = in, minus = in;
     perturb(plus, step);
+    if (forward) return Eigen::VectorXd(-(outputs(evaluate(plus, ws), n, ring) - base) / step);
     perturb(minus, -step);
     return Eigen::VectorXd(
         -(outputs(evaluate(plus, ws), n, ring) - outputs(evaluate(minus, ws), n, ring)) /

@@ -46,6 +46,8 @@ struct BearingCoefficients {
   Eigen::VectorXd ring_angle;  // (n_out): -dF/d(ring angle) (ring profiles), empty without ring
 };
 
+enum class Differences { kCentral, kForward };
+
 class BearingWorkspace {
  public:
   virtual ~BearingWorkspace() = default;
@@ -72,8 +74,11 @@ class Bearing {
   // Whether evaluate() would find every film open (h > 0 everywhere) at this state, from
   // the geometry alone. Without an override: only a bearing without films.
   virtual bool films_open(const BearingInput& /*in*/) const { return clearances().empty(); }
-  // Central finite differences of evaluate(), step scaled with the smallest clearance.
-  virtual BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws) const;
+  // Finite differences of evaluate(), step scaled with the smallest clearance: central
+  // (truncation ~1e-8 of the force scale, for the stability analysis) or forward (half the
+  // evaluations, truncation ~1e-4: enough for a Newton matrix such as the run-up's).
+  virtual BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws,
+                                           Differences differences = Differences::kCentral) const;
 
  protected:
   explicit Bearing(std::string name) : name_(std::move(name)) {}

@@ -74,7 +74,8 @@ BearingOutput LinearBearing::evaluate(const BearingInput& in, BearingWorkspace&)
   return out;
 }
 
-BearingCoefficients LinearBearing::coefficients(const BearingInput& in, BearingWorkspace&) const {
+// Exact: the differences do not apply.
+BearingCoefficients LinearBearing::coefficients(const BearingInput& in, BearingWorkspace&, Differences) const {
   const Matrices m = matrices(in.shaft_speed);
   BearingCoefficients c;
   c.stiffness = m.stiffness;

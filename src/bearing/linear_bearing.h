@@ -24,7 +24,8 @@ class LinearBearing final : public Bearing {
   std::unique_ptr<BearingWorkspace> make_workspace() const override;
   BearingOutput evaluate(const BearingInput& in, BearingWorkspace& ws) const override;
   // Exact: K and C at the shaft speed.
-  BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws) const override;
+  BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws,
+                                   Differences differences = Differences::kCentral) const override;
 
  private:
   LinearBearingSpec spec_;

@@ -153,6 +153,24 @@ TEST(FloatingRingBearing, OuterFilmSolvedAgainOnlyWhenTheRingMoves) {
   EXPECT_EQ(*outer_calls, before + 1);
 }
 
+// Forward differences (the run-up's Newton matrix): the state and one point per column,
+// 10 inner and 6 outer solves (the state, the ring's 4 positions and velocities and its
+// speed), and for the linear made-up films the same columns as central differences.
+TEST(FloatingRingBearing, ForwardDifferencesHalveTheSolves) {
+  const auto inner_calls = std::make_shared<int>(0), outer_calls = std::make_shared<int>(0);
+  const FloatingRingBearing b("turbine", std::make_unique<CountingFilm>(inner_film(), 1e6, inner_calls),
+                              std::make_unique<CountingFilm>(outer_film(), 3e5, outer_calls), 3e-3, 1e-12);
+  auto ws = b.make_workspace();
+  const BearingCoefficients f = b.coefficients(some_state(), *ws, Differences::kForward);
+  EXPECT_EQ(*inner_calls, 10);
+  EXPECT_EQ(*outer_calls, 6);
+  const BearingCoefficients c = b.coefficients(some_state(), *ws);
+  EXPECT_LT((f.stiffness - c.stiffness).norm(), 1e-6 * c.stiffness.norm());
+  EXPECT_LT((f.damping - c.damping).norm(), 1e-6 * c.damping.norm());
+  EXPECT_LT((f.ring_speed - c.ring_speed).norm(), 1e-6 * c.ring_speed.norm());
+  EXPECT_GT(c.ring_speed.norm(), 0.0);
+}
+
 TEST(FloatingRingBearing, LoadsOnShaftAndRingBalanceTheHousing) {
   const Recorded r;
   const FloatingRingBearing b = recording_bearing(r);
