@@ -54,8 +54,9 @@ class AngleSpringRing final : public Bearing {
     out.ring_torque = -beta_ * (in.ring_speed - 0.5 * in.shaft_speed) - kappa_ * in.ring_angle;
     return out;
   }
-  BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws) const override {
-    BearingCoefficients c = Bearing::coefficients(in, ws);
+  BearingCoefficients coefficients(const BearingInput& in, BearingWorkspace& ws,
+                                   Differences differences = Differences::kCentral) const override {
+    BearingCoefficients c = Bearing::coefficients(in, ws, differences);
     if (drop_) c.ring_angle.setZero();
     return c;
   }
