@@ -19,10 +19,6 @@ namespace {
 constexpr int kMaxIterations = 50;
 constexpr double kMinDamping = 1.0 / 1024.0;
 constexpr double kMinStep = 1e-6;
-// Accuracy of v*_Z as a fraction of IDA's velocity tolerance: a third of IDA's own Newton
-// tolerance, so the nested solve's error never decides IDA's error test. Looser values
-// change the whip orbit (docs/numerics.md, "Run-up: massless balance accuracy").
-constexpr double kAccuracy = 0.1;
 
 // (y, z) turned by angle: y, z := R (y, z).
 void turn(double angle, double& y, double& z) {
@@ -45,8 +41,8 @@ struct MasslessBalance::Iteration {
   double weighted(const Eigen::VectorXd& dv) const { return (dv.array() / tolerance.array()).abs().maxCoeff(); }
 };
 
-MasslessBalance::MasslessBalance(ReducedDae& dae, const RunupTolerances& tolerances)
-    : dae_(dae), tolerances_(tolerances) {
+MasslessBalance::MasslessBalance(ReducedDae& dae, const RunupTolerances& tolerances, double accuracy)
+    : dae_(dae), tolerances_(tolerances), accuracy_(accuracy) {
   classify_bearings();
   find_coupling_and_colours();
   find_film_journals();
@@ -253,7 +249,7 @@ MasslessBalance::Iteration MasslessBalance::begin(double t, const double* y) {
   iterate.tolerance.resize(nz);
   for (int a = 0; a < nz; ++a) {
     iterate.vz0(a) = y[dae_.velocity_index(z[a])];
-    iterate.tolerance(a) = kAccuracy * (tolerances_.rtol() * std::abs(iterate.vz0(a)) + tolerances_.velocity()(z[a]));
+    iterate.tolerance(a) = accuracy_ * (tolerances_.rtol() * std::abs(iterate.vz0(a)) + tolerances_.velocity()(z[a]));
   }
   iterate.base_load = structural_load(y);
   iterate.angles = journal_angles(y);

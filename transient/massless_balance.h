@@ -27,7 +27,11 @@ struct MasslessStatistics {
 
 class MasslessBalance {
  public:
-  MasslessBalance(ReducedDae& dae, const RunupTolerances& tolerances);
+  // Accuracy of v*_Z as a fraction of IDA's velocity tolerance: by default a third of IDA's
+  // own Newton tolerance, so the nested solve's error never decides IDA's error test. Looser
+  // values change the whip orbit (docs/numerics.md, "Run-up: massless balance accuracy").
+  static constexpr double kDefaultAccuracy = 0.1;
+  MasslessBalance(ReducedDae& dae, const RunupTolerances& tolerances, double accuracy = kDefaultAccuracy);
 
   bool empty() const { return dae_.massless().empty(); }
   // v*_Z at (t, y), ReducedDae::external_loads() taken at t first; also left in
@@ -80,6 +84,7 @@ class MasslessBalance {
 
   ReducedDae& dae_;
   const RunupTolerances& tolerances_;
+  double accuracy_;
   std::vector<bool> balanced_;           // per bearing: balanced_forces() knows its force
   double film_clearance_ = 0.0;          // smallest film clearance on the massless DOFs, m
   Eigen::MatrixXd structural_damping_, structural_gyroscopic_;  // (D)_ZZ, (G)_ZZ

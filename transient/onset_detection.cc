@@ -112,6 +112,9 @@ RunupAnalysis analyze_runup(const Recording& recording, const Model& model, doub
   o.threshold = spec.threshold * clearance;
   o.channel = a.channel;
   a.events = detect_whirls(a.spectrogram, o);
+  GrowthOptions g;
+  g.clearance = clearance;
+  a.growth = measure_growth(a.spectrogram, subsynchronous_peaks(a.spectrogram, o), g);
   return a;
 }
 

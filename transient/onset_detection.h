@@ -13,6 +13,7 @@
 #include "model/model.h"
 #include "transient/recorder.h"
 #include "transient/spectrogram.h"
+#include "transient/whirl_growth.h"
 
 namespace whirl {
 
@@ -53,14 +54,15 @@ const char* to_string(WhirlEventKind kind);  // "onset", "frequency_change", "va
 std::vector<SubsynchronousPeak> subsynchronous_peaks(const Spectrogram& s, const OnsetOptions& o);
 std::vector<WhirlEvent> detect_whirls(const Spectrogram& s, const OnsetOptions& o);
 
-// Spectrogram and whirl events of one run-up per the case's [spectrogram] section: the
-// channel (default: the first bearing's journal y), threshold x the first film clearance
-// of the first bearing. Throws std::invalid_argument for an unknown channel or too short
-// a recording.
+// Spectrogram, whirl events and whirl growth (whirl_growth.h) of one run-up per the case's
+// [spectrogram] section: the channel (default: the first bearing's journal y), threshold x
+// the first film clearance of the first bearing. Throws std::invalid_argument for an
+// unknown channel or too short a recording.
 struct RunupAnalysis {
   std::string channel;
   Spectrogram spectrogram;
   std::vector<WhirlEvent> events;
+  WhirlGrowth growth;
 };
 RunupAnalysis analyze_runup(const Recording& recording, const Model& model, double sample_rate);
 

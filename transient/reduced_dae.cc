@@ -20,8 +20,9 @@ std::vector<int> zero_mass_rows(const SparseMatrix& mass) {
   return rows;
 }
 
-ReducedDae::ReducedDae(const Model& model, const SpeedProfile& profile, double massless_mass)
-    : model_(model), profile_(profile), workspace_(model.make_workspace()), state_(model.rest_state()) {
+ReducedDae::ReducedDae(const Model& model, const SpeedProfile& profile, double massless_mass,
+                       const PerturbationSpec& perturbation)
+    : model_(model), profile_(profile), perturbation_(model, perturbation), workspace_(model.make_workspace()), state_(model.rest_state()) {
   select_free_dofs();
   reduce_matrices(massless_mass);
   classify_bearings();
@@ -136,6 +137,7 @@ void ReducedDae::set_massless_velocities(const Eigen::VectorXd& vz) {
 void ReducedDae::external_loads(double t, const ModelState& s) {
   external_ = model_.static_load;
   model_.add_unbalance_loads(s.shaft_angle, s.shaft_speed, profile_.acceleration(t), external_);
+  perturbation_.add(t, external_);
   force_ = external_;
   torque_.setZero();
 }

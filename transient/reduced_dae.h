@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "transient/runup_perturbation.h"
 #include "transient/speed_profile.h"
 
 namespace whirl {
@@ -19,8 +20,10 @@ std::vector<int> zero_mass_rows(const SparseMatrix& mass);
 
 class ReducedDae {
  public:
-  // massless_mass: put on every zero diagonal entry of M (RunupOptions::massless_mass).
-  ReducedDae(const Model& model, const SpeedProfile& profile, double massless_mass);
+  // massless_mass: put on every zero diagonal entry of M (RunupOptions::massless_mass);
+  // perturbation: the seeding force, part of the external loads.
+  ReducedDae(const Model& model, const SpeedProfile& profile, double massless_mass,
+             const PerturbationSpec& perturbation = {});
 
   const Model& model() const { return model_; }
   const SpeedProfile& profile() const { return profile_; }
@@ -67,7 +70,7 @@ class ReducedDae {
   ModelWorkspace& workspace() { return workspace_; }
   void set_massless_velocities(const Eigen::VectorXd& vz);
 
-  // Static and unbalance loads at (t, s) into external() (and the residual's force and
+  // Static, unbalance and perturbation loads at (t, s) into external() (and the residual's force and
   // torque reset to them).
   void external_loads(double t, const ModelState& s);
   const Eigen::VectorXd& external() const { return external_; }
@@ -88,6 +91,7 @@ class ReducedDae {
 
   const Model& model_;
   const SpeedProfile& profile_;
+  RunupPerturbation perturbation_;
   ModelWorkspace workspace_;
   ModelState state_;
   std::vector<int> free_dofs_, free_index_;

@@ -62,6 +62,9 @@ struct RunupOptions {
   // into an ODE. 0: massless DOFs stay massless (their velocities algebraic, solved from
   // their force balance; the paper's Laval journals, App. A.1).
   double massless_mass = 0.0;
+  // Accuracy of the massless DOFs' nested force balance as a fraction of IDA's velocity
+  // tolerance (default 0.1; the reproducibility checks vary it from 0.01 to 0.3).
+  double massless_accuracy = 0.1;
   LinearSolverKind linear_solver = LinearSolverKind::kAuto;
   int dense_limit = 100;  // kAuto: dense LU up to this many unknowns, KLU above
 };

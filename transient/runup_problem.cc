@@ -4,10 +4,11 @@
 namespace whirl {
 
 RunupProblem::RunupProblem(const Model& model, const SpeedProfile& profile, double massless_mass, double atol,
-                           double rtol, double omega_ref)
-    : dae_(model, profile, massless_mass),
+                           double rtol, double omega_ref, const PerturbationSpec& perturbation,
+                           double massless_accuracy)
+    : dae_(model, profile, massless_mass, perturbation),
       tolerances_(dae_, atol, rtol, omega_ref),
-      massless_(dae_, tolerances_),
+      massless_(dae_, tolerances_, massless_accuracy),
       jacobian_(dae_) {}
 
 void RunupProblem::residual(double t, const double* y, const double* yp, double* res) {

@@ -18,9 +18,11 @@ namespace whirl {
 class RunupProblem {
  public:
   // massless_mass: RunupOptions::massless_mass; atol, rtol: the [runup] tolerances;
-  // omega_ref: the highest shaft speed, rad/s.
+  // omega_ref: the highest shaft speed, rad/s; perturbation: the seeding force;
+  // massless_accuracy: MasslessBalance's accuracy.
   RunupProblem(const Model& model, const SpeedProfile& profile, double massless_mass, double atol,
-               double rtol, double omega_ref);
+               double rtol, double omega_ref, const PerturbationSpec& perturbation = {},
+               double massless_accuracy = MasslessBalance::kDefaultAccuracy);
 
   const ReducedDae& dae() const { return dae_; }
   int size() const { return dae_.size(); }

@@ -1,7 +1,9 @@
-// Linear onset against run-up onset: the comparison and its status.
+// Linear onset against the run-up's whirl: the comparison and its status.
 #include "transient/verify_onsets.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace whirl {
 namespace {
@@ -13,6 +15,47 @@ std::string campbell_failure(const CampbellResult& campbell) {
   for (const Crossing& c : campbell.crossings)
     if (!c.refined && !c.appeared) return c.message;
   return "the Campbell sweep did not complete";
+}
+
+// Re lambda of the critical mode against speed: the sweep's points with a value and, for
+// the onset's mode, the refined onset (Re lambda = 0 there), sorted by speed.
+std::vector<std::pair<double, double>> critical_real_part(const CampbellResult& c) {
+  std::vector<std::pair<double, double>> points;
+  const int m = critical_mode_index(c);
+  if (m < 0) return points;
+  const TrackedMode& mode = c.modes[static_cast<std::size_t>(m)];
+  for (std::size_t i = 0; i < c.speeds_hz.size() && i < mode.real_part.size(); ++i)
+    if (std::isfinite(mode.real_part[i])) points.emplace_back(c.speeds_hz[i], mode.real_part[i]);
+  if (c.onset && c.onset->mode_id == mode.id) points.emplace_back(c.onset->speed_hz, 0.0);
+  std::sort(points.begin(), points.end());
+  return points;
+}
+
+// Linear interpolation in points; NaN outside them.
+double interpolate(const std::vector<std::pair<double, double>>& points, double x) {
+  const auto hi = std::lower_bound(points.begin(), points.end(), std::make_pair(x, -std::numeric_limits<double>::infinity()));
+  if (hi == points.end() || (hi == points.begin() && hi->first != x)) return std::nan("");
+  if (hi->first == x) return hi->second;
+  const auto lo = hi - 1;
+  return lo->second + (hi->second - lo->second) * (x - lo->first) / (hi->first - lo->first);
+}
+
+void compare_growth(const CampbellResult& campbell, const RunupAnalysis* analysis, VerifyResult& v) {
+  if (analysis == nullptr) return;
+  const auto points = critical_real_part(campbell);
+  double squared_difference = 0.0, squared_linear = 0.0;
+  for (const GrowthSample& s : analysis->growth.samples) {
+    const double linear = interpolate(points, s.speed_hz);
+    if (std::isnan(linear)) continue;
+    v.growth_rates.push_back({s.speed_hz, s.rate_per_s, linear});
+    squared_difference += (s.rate_per_s - linear) * (s.rate_per_s - linear);
+    squared_linear += linear * linear;
+  }
+  if (squared_linear > 0.0) v.growth_difference = std::sqrt(squared_difference / squared_linear);
+}
+
+double relative(const std::optional<double>& x, const std::optional<double>& reference) {
+  return x && reference ? std::abs(*x - *reference) / *reference : std::nan("");
 }
 
 }  // namespace
@@ -28,24 +71,51 @@ const char* to_string(VerifyStatus status) {
   return "?";
 }
 
+RunupSpec verify_runup_spec(const RunupSpec& runup) {
+  RunupSpec r = runup;
+  if (!r.perturbation.given) r.perturbation.enabled = true;
+  return r;
+}
+
+int critical_mode_index(const CampbellResult& c) {
+  int best = -1;
+  double most = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.modes.size(); ++i) {
+    if (c.onset && c.modes[i].id == c.onset->mode_id) return static_cast<int>(i);
+    for (double r : c.modes[i].damping_ratio)
+      if (!std::isnan(r) && -r > most) {
+        most = -r;
+        best = static_cast<int>(i);
+      }
+  }
+  return best;
+}
+
 VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& runup,
-                            const RunupAnalysis* analysis, const VerifyOptions& options) {
+                            const RunupAnalysis* analysis, const VerifyOptions& options,
+                            const PerturbationSpec& perturbation) {
   VerifyResult v;
+  v.options = options;
+  v.perturbation = perturbation;
   if (campbell.onset) {
     v.linear_speed_hz = campbell.onset->speed_hz;
     v.linear_frequency_hz = campbell.onset->frequency_hz;
   }
-  if (analysis)
+  if (analysis) {
     if (const WhirlEvent* e = first_onset(*analysis)) {
       v.runup_speed_hz = e->speed_hz;
       v.runup_frequency_hz = e->frequency_hz;
     }
-  if (v.linear_speed_hz && v.runup_speed_hz) {
-    v.relative_difference = std::abs(*v.runup_speed_hz - *v.linear_speed_hz) / *v.linear_speed_hz;
-    v.agree = v.relative_difference <= options.tolerance;
-  } else {
-    v.agree = !v.linear_speed_hz && !v.runup_speed_hz;  // both: no onset in the speed range
+    v.growth_onset_speed_hz = analysis->growth.onset_speed_hz;
   }
+  v.relative_difference = relative(v.growth_onset_speed_hz, v.linear_speed_hz);
+  v.threshold_relative_difference = relative(v.runup_speed_hz, v.linear_speed_hz);
+  v.onsets_agree = v.linear_speed_hz || v.growth_onset_speed_hz ? v.relative_difference <= options.tolerance
+                                                                 : true;  // neither has an onset
+  compare_growth(campbell, analysis, v);
+  // Nothing to compare (no growth, or no linear value at its speeds) is left to the onsets.
+  v.growth_agree = std::isnan(v.growth_difference) || v.growth_difference <= options.growth_tolerance;
+  v.agree = v.onsets_agree && v.growth_agree;
   if (runup.status == RunupStatus::kInterrupted) {
     v.status = VerifyStatus::kRunupInterrupted;
     v.message = runup.message;

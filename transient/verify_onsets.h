@@ -1,11 +1,15 @@
-// The verify comparison (docs/design.md §4.10): does the linear onset of instability (a Campbell
-// sweep) match the onset of subsynchronous whirl seen in the nonlinear run-up? It takes the
-// results of both analyses; `whirl verify` and `whirl screen --verify-top` run them.
+// The verify comparison (docs/design.md §4.10): does the linear analysis (a Campbell sweep)
+// match the subsynchronous whirl of the nonlinear run-up? Two checks: the lag-free onset,
+// where the run-up's measured growth rate crosses zero (whirl_growth.h), against the linear
+// onset; and the measured growth rates against Re lambda of the critical mode at the same
+// speeds. The threshold-crossing onset is reported beside them. It takes the results of
+// both analyses; `whirl verify` and `whirl screen --verify-top` run them.
 #pragma once
 
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "stability/campbell.h"
 #include "transient/onset_detection.h"
@@ -14,8 +18,10 @@
 namespace whirl {
 
 struct VerifyOptions {
-  // Largest |runup onset - linear onset| / linear onset that still agrees (CaseSpec::verify).
-  double tolerance = 0.15;
+  // Largest |growth onset - linear onset| / linear onset that still agrees (CaseSpec::verify).
+  double tolerance = 0.05;
+  // Largest RMS(measured - linear) / RMS(linear) of the growth rates that still agrees.
+  double growth_tolerance = 0.25;
 };
 
 // kAgree and kDisagree compare two complete analyses; otherwise the run-up (first) or the
@@ -23,19 +29,46 @@ struct VerifyOptions {
 enum class VerifyStatus { kAgree, kDisagree, kRunupInterrupted, kRunupFailed, kCampbellFailed };
 const char* to_string(VerifyStatus status);  // "agree", "disagree", "runup_interrupted", ...
 
+struct GrowthComparison {
+  double speed_hz = 0.0;
+  double measured_per_s = 0.0;  // d ln A / dt of the run-up's whirl
+  double linear_per_s = 0.0;    // Re lambda of the critical mode, interpolated in speed
+};
+
 struct VerifyResult {
   VerifyStatus status = VerifyStatus::kAgree;
   std::string message;  // what did not complete, where (empty for kAgree and kDisagree)
-  // The onsets, absent where the analysis found none in the speed range.
+  // The onsets, absent where the analysis found none in the speed range: linear, the
+  // run-up's threshold crossing (lags the linear one), and the run-up's lag-free one.
   std::optional<double> linear_speed_hz, linear_frequency_hz, runup_speed_hz, runup_frequency_hz;
-  // |runup - linear| / linear where both onsets exist, else NaN.
+  std::optional<double> growth_onset_speed_hz;
+  // |growth onset - linear| / linear where both onsets exist, else NaN; the same for the
+  // threshold-crossing onset (reported, not compared).
   double relative_difference = std::numeric_limits<double>::quiet_NaN();
-  // Both onsets within the tolerance, or neither in the speed range (whatever the status).
-  bool agree = false;
+  double threshold_relative_difference = std::numeric_limits<double>::quiet_NaN();
+  // The growth rates at the run-up's linear-growth windows inside the Campbell range and
+  // RMS(measured - linear) / RMS(linear) over them (NaN without any).
+  std::vector<GrowthComparison> growth_rates;
+  double growth_difference = std::numeric_limits<double>::quiet_NaN();
+  bool onsets_agree = false;  // within tolerance, or neither analysis has an onset
+  bool growth_agree = false;  // within growth_tolerance, or no growth to compare
+  bool agree = false;         // both (whatever the status)
+  VerifyOptions options;      // the tolerances used
+  PerturbationSpec perturbation;  // the run-up's seeding force
 };
 
+// The run-up verify makes: the case's, with the seeding perturbation on unless the case
+// switches it off ([runup.perturbation] enabled = false).
+RunupSpec verify_runup_spec(const RunupSpec& runup);
+
+// Index into campbell.modes of the mode whose onset is compared, else of the least damped
+// one; -1 without modes.
+int critical_mode_index(const CampbellResult& campbell);
+
 // analysis: the run-up's spectrogram analysis, null when the recording was too short.
+// perturbation: the seeding force the run-up had (reported).
 VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& runup,
-                            const RunupAnalysis* analysis, const VerifyOptions& options);
+                            const RunupAnalysis* analysis, const VerifyOptions& options,
+                            const PerturbationSpec& perturbation = {});
 
 }  // namespace whirl

@@ -64,6 +64,7 @@ std::vector<std::string> output_files(const std::string& command) {
   } else if (command == "verify") {
     append(campbell_files());
     append(runup_files());
+    append({"growth_rates.csv", "growth_rates.dat"});
     add_plot(f, "verify");
   } else if (command == "screen") {
     append({"screen.csv", "screen_designs.jsonl", "screen.lock", "screen_map.dat", "screen_damping.dat"});

@@ -10,8 +10,10 @@
 
 namespace whirl::cli {
 
-RunupExecution execute_runup(const CommandContext& context, const Model& model) {
+RunupExecution execute_runup(const CommandContext& context, const Model& model,
+                             const std::optional<RunupSpec>& runup) {
   RunupOptions options;
+  options.runup = runup;
   // Start from the static equilibrium at the start speed (consistent initial conditions);
   // where there is none, from rest with the integrator's settling phase, and say so.
   try {

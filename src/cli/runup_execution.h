@@ -18,7 +18,9 @@ struct RunupExecution {
 
 // Starts from the static equilibrium at the start speed, streams the channels to --out/runup.csv (if --out), shows progress on stderr, stops
 // cleanly on SIGINT/SIGTERM, and analyses what was recorded, whatever the outcome.
-RunupExecution execute_runup(const CommandContext& context, const Model& model);
+// runup: replaces the case's [runup] (verify's, with the seeding perturbation on).
+RunupExecution execute_runup(const CommandContext& context, const Model& model,
+                             const std::optional<RunupSpec>& runup = std::nullopt);
 
 // 0 completed; 3 film closed or solver failure; 130 interrupted (the results are kept).
 int runup_exit_code(const RunupResult& result);

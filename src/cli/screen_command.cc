@@ -62,7 +62,7 @@ nlohmann::json verify_best(const CommandContext& context, const ScreenTable& tab
                               "runup_frequency_hz", "relative_difference", "tolerance", "agree"})
         entry[key] = report.summary[key];
       code = report.exit_code;
-      context.say(describe_verify(fmt::format("design #{}", index), report.outcome, report.summary["tolerance"]));
+      context.say(describe_verify(fmt::format("design #{}", index), report.outcome));
     } catch (const std::exception& e) {
       entry["message"] = e.what();
       context.say(fmt::format("whirl screen: verify design #{}: {}", index, e.what()));

@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "campbell_output.h"
 #include "plot.h"
@@ -17,35 +19,48 @@ nlohmann::json optional_json(const std::optional<double>& x) {
   return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
 }
 
-// The mode whose onset is compared, or else the least damped one.
-int critical_mode(const CampbellResult& c) {
-  if (c.onset) return c.onset->mode_id;
-  int best = -1;
-  double most = -std::numeric_limits<double>::infinity();
-  for (const TrackedMode& m : c.modes)
-    for (double r : m.damping_ratio)
-      if (!std::isnan(r) && -r > most) {
-        most = -r;
-        best = m.id;
-      }
-  return best;
+// The measured growth rates beside Re lambda at the same speeds, CSV and gnuplot data.
+void write_growth_rates(const CommandContext& context, const VerifyResult& v) {
+  std::ofstream csv(context.out() / "growth_rates.csv");
+  csv << "speed [Hz],measured growth rate [1/s],linear Re lambda [1/s]\n";
+  std::ofstream dat(context.out() / "growth_rates.dat");
+  dat << "# speed [Hz], measured growth rate [1/s], Re lambda of the critical mode [1/s]\n";
+  for (const GrowthComparison& g : v.growth_rates) {
+    csv << fmt::format("{},{},{}\n", g.speed_hz, g.measured_per_s, g.linear_per_s);
+    dat << fmt::format("{} {} {}\n", g.speed_hz, g.measured_per_s, g.linear_per_s);
+  }
+  if (v.growth_rates.empty()) dat << "NaN NaN NaN\n";  // gnuplot needs one row
 }
 
-// Paper Fig. 7 in one picture: spectrogram, eigenfrequencies and the damping of the
-// critical mode over one speed axis, both onsets marked.
+// Vertical dashed lines at the onsets (linear red, lag-free run-up green, threshold cyan).
+std::string onset_arrows(const VerifyResult& v) {
+  std::string lines;
+  const auto arrow = [&](int id, const std::optional<double>& x, int dash, const char* colour) {
+    if (x)
+      lines += fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead lw 2 dt {} lc rgb '{}' front\n", id,
+                           *x, *x, dash, colour);
+  };
+  arrow(1, v.linear_speed_hz, 2, "red");
+  arrow(2, v.growth_onset_speed_hz, 1, "dark-green");
+  arrow(3, v.runup_speed_hz, 3, "cyan");
+  return lines;
+}
+
+// The y range of the growth panel: the measured rates and as much below zero.
+std::string growth_range(const VerifyResult& v) {
+  double top = 0.0;
+  for (const GrowthComparison& g : v.growth_rates) top = std::max({top, g.measured_per_s, g.linear_per_s});
+  return top > 0.0 ? fmt::format("set yrange [{}:{}]\n", -1.5 * top, 1.5 * top) : "set yrange [*:*]\n";
+}
+
+// Paper Fig. 7 in one picture: spectrogram, eigenfrequencies and the growth rate of the
+// critical mode (Re lambda) with the run-up's measured growth rates over one speed axis,
+// the onsets marked.
 void write_summary_figure(const CommandContext& context, const CampbellResult& campbell,
                           const VerifyResult& v, const std::string& title, bool have_spectrogram) {
-  std::string lines;
-  if (v.linear_speed_hz)
-    lines += fmt::format("set arrow 1 from {0},graph 0 to {0},graph 1 nohead lw 2 dt 2 lc rgb 'red' front\n",
-                         *v.linear_speed_hz);
-  if (v.runup_speed_hz)
-    lines += fmt::format("set arrow 2 from {0},graph 0 to {0},graph 1 nohead lw 2 dt 3 lc rgb 'cyan' front\n",
-                         *v.runup_speed_hz);
-  const int mode = critical_mode(campbell);
-  int block = 0;
-  for (size_t i = 0; i < campbell.modes.size(); ++i)
-    if (campbell.modes[i].id == mode) block = static_cast<int>(i);
+  const std::string lines = onset_arrows(v);
+  const int block = std::max(critical_mode_index(campbell), 0);
+  const int mode = campbell.modes.empty() ? -1 : campbell.modes[static_cast<size_t>(block)].id;
   const double x0 = campbell.speeds_hz.front(), x1 = campbell.speeds_hz.back();
   const double f_top = 0.6 * x1;  // the subsynchronous band and the lower harmonics
   const std::string spectrogram = have_spectrogram ? fmt::format(R"(set title 'run-up spectrogram (log amplitude)'
@@ -74,15 +89,15 @@ set key inside left top
 set ylabel 'frequency [Hz]'
 set yrange [0:{}]
 plot for [i=0:{}] 'campbell_modes.dat' index i u 1:2 w l lw 2 lc i+1 notitle, x w l dt 2 lc rgb 'gray40' t '1X', 0.5*x w l dt 4 lc rgb 'gray60' t '0.5X'
-set yrange [*:*]
-set title sprintf('damping of mode %d (red: linear onset, cyan: run-up onset)', {})
-set ylabel 'damping ratio [-]'
+{}set title sprintf('growth rate of mode %d (onsets: red linear, green run-up growth, cyan run-up threshold)', {})
+set ylabel 'growth rate [1/s]'
 set xlabel 'running speed [Hz]'
 set xzeroaxis lt -1 lw 2
-plot 'campbell_modes.dat' index {} u 1:4 w lp lw 2 pt 7 ps 0.5 lc {} t sprintf('mode %d', {})
+plot 'campbell_modes.dat' index {} u 1:3 w lp lw 2 pt 7 ps 0.5 lc {} t sprintf('Re {{/Symbol l}}, mode %d', {}), \
+  'growth_rates.dat' u 1:2 w p pt 6 ps 1 lc rgb 'black' t 'run-up d ln A/dt'
 unset multiplot
-)", gnuplot_quote(title), x0, x1, lines, spectrogram, f_top, campbell.modes.size() - 1, block, block,
-      block + 1, block);
+)", gnuplot_quote(title), x0, x1, lines, spectrogram, f_top, campbell.modes.size() - 1, growth_range(v), mode,
+      block, block + 1, mode);
   render_plot(context.out(), "verify", body, 1100, 1300);
 }
 
@@ -99,53 +114,75 @@ int verify_exit_code(VerifyStatus status) {
 
 }  // namespace
 
+nlohmann::json verify_json(const std::string& name, const VerifyResult& v) {
+  const auto number = [](double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); };
+  nlohmann::json growth = nlohmann::json::array();
+  for (const GrowthComparison& g : v.growth_rates)
+    growth.push_back({{"speed_hz", g.speed_hz}, {"measured_per_s", g.measured_per_s}, {"linear_per_s", g.linear_per_s}});
+  const PerturbationSpec& p = v.perturbation;
+  return {{"case", name},
+          {"linear_onset_speed_hz", optional_json(v.linear_speed_hz)},
+          {"runup_onset_speed_hz", optional_json(v.runup_speed_hz)},
+          {"runup_growth_onset_speed_hz", optional_json(v.growth_onset_speed_hz)},
+          {"linear_frequency_hz", optional_json(v.linear_frequency_hz)},
+          {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
+          {"relative_difference", number(v.relative_difference)},
+          {"threshold_relative_difference", number(v.threshold_relative_difference)},
+          {"tolerance", v.options.tolerance},
+          {"growth_rates", growth},
+          {"growth_difference", number(v.growth_difference)},
+          {"growth_tolerance", v.options.growth_tolerance},
+          {"perturbation",
+           p.enabled ? nlohmann::json{{"level", p.level},
+                                      {"band", {p.band_low_hz, p.band_high_hz}},
+                                      {"line_spacing_hz", p.line_spacing_hz},
+                                      {"seed", p.seed}}
+                     : nlohmann::json(nullptr)},
+          {"status", to_string(v.status)},
+          {"agree", v.agree}};
+}
+
 VerifyReport verify_model(const CommandContext& context, const Model& model) {
   const CaseSpec& spec = model.spec;
   context.say(fmt::format("whirl verify {}: linear analysis", spec.name));
   const CampbellResult campbell = sweep_campbell(context, model);
   context.say(fmt::format("whirl verify {}: {}run-up", spec.name, describe_onset(campbell)));
-  const RunupExecution run = execute_runup(context, model);
+  const RunupSpec runup = verify_runup_spec(spec.runup);
+  const RunupExecution run = execute_runup(context, model, runup);
   const RunupAnalysis* analysis = run.analysis ? &*run.analysis : nullptr;
   VerifyReport report;
-  VerifyOptions options;
-  options.tolerance = spec.verify.tolerance;
-  const VerifyResult& v = report.outcome = compare_onsets(campbell, run.result, analysis, options);
-
-  report.summary = {{"case", spec.name},
-                    {"linear_onset_speed_hz", optional_json(v.linear_speed_hz)},
-                    {"runup_onset_speed_hz", optional_json(v.runup_speed_hz)},
-                    {"linear_frequency_hz", optional_json(v.linear_frequency_hz)},
-                    {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
-                    {"relative_difference", std::isnan(v.relative_difference)
-                                                ? nlohmann::json(nullptr)
-                                                : nlohmann::json(v.relative_difference)},
-                    {"tolerance", spec.verify.tolerance},
-                    {"agree", v.agree},
-                    {"campbell", campbell_json(campbell)},
-                    {"runup", runup_json(run.result, analysis)}};
+  const VerifyOptions options{spec.verify.tolerance, spec.verify.growth_tolerance};
+  const VerifyResult& v = report.outcome =
+      compare_onsets(campbell, run.result, analysis, options, runup.perturbation);
+  report.summary = verify_json(spec.name, v);
+  report.summary["campbell"] = campbell_json(campbell);
+  report.summary["runup"] = runup_json(run.result, analysis);
   if (context.has_out()) {
     write_campbell_artifacts(context, campbell, spec.name);
     if (analysis) write_spectrogram(context, run.result, *analysis, spec.name + ": run-up spectrogram");
     write_orbits_and_histories(context, model, run.result, default_orbit_speeds(run.result), 10,
                                spec.name);
-    write_summary_figure(context, campbell, v, spec.name + ": linear onset vs run-up onset",
+    write_growth_rates(context, v);
+    write_summary_figure(context, campbell, v, spec.name + ": linear analysis vs run-up",
                          analysis != nullptr);
   }
   report.exit_code = verify_exit_code(v.status);
   return report;
 }
 
-std::string describe_verify(const std::string& case_name, const VerifyResult& v, double tolerance) {
+std::string describe_verify(const std::string& case_name, const VerifyResult& v) {
   const auto show = [](const std::optional<double>& x) {
     return x ? fmt::format("{:.5g} Hz", *x) : std::string("none in the speed range");
   };
-  return fmt::format("{}: linear onset {} (whirl {}), run-up onset {} (whirl {}): {}{}", case_name,
-                     show(v.linear_speed_hz), show(v.linear_frequency_hz), show(v.runup_speed_hz),
-                     show(v.runup_frequency_hz), v.agree ? "AGREE" : "DISAGREE",
-                     std::isnan(v.relative_difference)
-                         ? std::string()
-                         : fmt::format(" (difference {:.1f} %, tolerance {:.1f} %)",
-                                       100 * v.relative_difference, 100 * tolerance));
+  const auto percent = [](double x) { return std::isnan(x) ? std::string("-") : fmt::format("{:.1f} %", 100 * x); };
+  return fmt::format("{}: linear onset {} (whirl {}), run-up growth onset {}: difference {} (tolerance {}); "
+                     "growth rates at {} speeds: difference {} (tolerance {}); threshold onset {} (whirl {}, "
+                     "{} above): {}",
+                     case_name, show(v.linear_speed_hz), show(v.linear_frequency_hz), show(v.growth_onset_speed_hz),
+                     percent(v.relative_difference), percent(v.options.tolerance), v.growth_rates.size(),
+                     percent(v.growth_difference), percent(v.options.growth_tolerance), show(v.runup_speed_hz),
+                     show(v.runup_frequency_hz), percent(v.threshold_relative_difference),
+                     v.agree ? "AGREE" : "DISAGREE");
 }
 
 }  // namespace whirl::cli

@@ -23,7 +23,10 @@ struct VerifyReport {
 // the context also writes the Campbell, run-up and summary figures there.
 VerifyReport verify_model(const CommandContext& context, const Model& model);
 
-// One line for the terminal: both onsets and frequencies, AGREE/DISAGREE and the difference.
-std::string describe_verify(const std::string& case_name, const VerifyResult& v, double tolerance);
+// The verify keys of docs/design.md §5 (README, "whirl verify") of one result.
+nlohmann::json verify_json(const std::string& case_name, const VerifyResult& v);
+
+// One line for the terminal: the onsets, the growth comparison, the tolerances, AGREE/DISAGREE.
+std::string describe_verify(const std::string& case_name, const VerifyResult& v);
 
 }  // namespace whirl::cli

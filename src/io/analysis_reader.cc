@@ -63,6 +63,8 @@ void read_spectrogram(Section s, SpectrogramSpec& g) {
 void read_verify(Section s, VerifySpec& verify) {
   verify.tolerance =
       s.quantity_or("tolerance", QuantityKind::kDimensionless, verify.tolerance, kPositive);
+  verify.growth_tolerance = s.quantity_or("growth_tolerance", QuantityKind::kDimensionless,
+                                          verify.growth_tolerance, kPositive);
   s.finish();
 }
 

@@ -47,8 +47,8 @@ void read_campbell(Section s, CampbellSpec& campbell);
 void read_spectrogram(Section s, SpectrogramSpec& spectrogram);
 void read_verify(Section s, VerifySpec& verify);
 
-// runup_reader.cc: [runup].
-void read_runup(Section s, RunupSpec& runup);
+// runup_reader.cc: [runup] with [runup.perturbation] (whose nodes are the rotor's).
+void read_runup(Section s, const RotorSpec& rotor, RunupSpec& runup);
 
 // channel_check.cc: runup.record and spectrogram.channel name channels the run-up records
 // (transient/recorder.h), known from the rotor and bearings read.

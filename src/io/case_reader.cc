@@ -53,7 +53,7 @@ class CaseReader {
       case_io::read_campbell(Section(ctx_, *t, "campbell"), spec_.campbell);
     }
     if (const auto* t = root_.subtable("runup")) {
-      case_io::read_runup(Section(ctx_, *t, "runup"), spec_.runup);
+      case_io::read_runup(Section(ctx_, *t, "runup"), spec_.rotor, spec_.runup);
     }
     if (const auto* t = root_.subtable("spectrogram")) {
       case_io::read_spectrogram(Section(ctx_, *t, "spectrogram"), spec_.spectrogram);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -161,6 +162,21 @@ struct CampbellSpec {
 
 enum class SpeedProfileKind { kConstant, kLinear, kCosine, kTable };
 
+// [runup.perturbation]: a persistent band-limited pseudo-random force that seeds the
+// subsynchronous response at a known level (docs/case-format.md). Per node and direction a
+// sum of cosines at band_low_hz + (k + 1/2) line_spacing_hz below band_high_hz, each of
+// amplitude sqrt(2 level^2 line_spacing_hz) (one-sided spectral level `level`), with
+// phases drawn from `seed`: smooth in time, so IDA's steps see a smooth right-hand side.
+struct PerturbationSpec {
+  bool given = false;    // the case has the section (else: off in runup, on in verify)
+  bool enabled = false;  // the force acts in the run-up
+  double level = 1e-2;   // N/sqrt(Hz), one-sided
+  double band_low_hz = 5.0, band_high_hz = 1000.0;
+  double line_spacing_hz = 1.0;
+  std::uint64_t seed = 1;
+  std::vector<int> nodes;  // node indices; empty: every bearing's node
+};
+
 struct RunupSpec {
   SpeedProfileKind profile = SpeedProfileKind::kCosine;
   double speed_start_hz = 0.0;
@@ -173,6 +189,7 @@ struct RunupSpec {
   double rtol = 1e-6;
   double atol = 1e-9;  // m (scaled per DOF kind by the integrator)
   std::vector<std::string> record;  // channel names; empty: the defaults
+  PerturbationSpec perturbation;
 };
 
 struct SpectrogramSpec {
@@ -183,7 +200,10 @@ struct SpectrogramSpec {
 };
 
 struct VerifySpec {
-  double tolerance = 0.15;
+  // Largest |growth onset - linear onset| / linear onset that agrees, and the largest
+  // RMS difference of the measured and linear growth rates relative to their RMS.
+  double tolerance = 0.05;
+  double growth_tolerance = 0.25;
 };
 
 struct CaseSpec {

@@ -1,5 +1,6 @@
 // Reader of [runup]: the speed profile (constant, linear, cosine or a table), the
-// integrator's tolerances, the sample rate and the recorded channels.
+// integrator's tolerances, the sample rate, the recorded channels and the seeding
+// perturbation.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -70,9 +71,45 @@ void ignore_other_profile(Section& s, const std::map<std::string, std::string>& 
   }
 }
 
+// [runup.perturbation]; the level is a plain number in N/sqrt(Hz) (no unit kind for it).
+void read_perturbation(Section s, const RotorSpec& rotor, PerturbationSpec& p) {
+  Context& ctx = s.context();
+  p.given = true;
+  p.enabled = s.boolean("enabled").value_or(true);
+  p.level = s.quantity_or("level", QuantityKind::kDimensionless, p.level, kPositive);
+  if (const auto* band = s.get("band")) {
+    const auto* a = ctx.array(*band, s.key_path("band"), 2, "[low, high] in Hz");
+    if (a != nullptr && a->size() == 2) {
+      const auto low = ctx.quantity((*a)[0], s.key_path("band") + "[0]", QuantityKind::kFrequency, kPositive);
+      const auto high = ctx.quantity((*a)[1], s.key_path("band") + "[1]", QuantityKind::kFrequency, kPositive);
+      if (low && high && !(*high > *low)) s.bad(*band, "band", "[low, high] with high > low");
+      p.band_low_hz = low.value_or(p.band_low_hz);
+      p.band_high_hz = high.value_or(p.band_high_hz);
+    }
+  }
+  p.line_spacing_hz =
+      s.quantity_or("line_spacing", QuantityKind::kFrequency, p.line_spacing_hz, kPositive);
+  if (p.line_spacing_hz > p.band_high_hz - p.band_low_hz)
+    ctx.add(*s.get("line_spacing"), fmt::format("{} = {} Hz; expected <= the band's width ({} Hz)",
+                                                s.key_path("line_spacing"), format_number(p.line_spacing_hz),
+                                                format_number(p.band_high_hz - p.band_low_hz)));
+  p.seed = static_cast<std::uint64_t>(s.integer("seed", 0, false, 2147483647).value_or(static_cast<int>(p.seed)));
+  if (const auto* n = s.get("nodes")) {
+    const auto* a = n->as_array();
+    if (a == nullptr || a->empty()) {
+      s.bad(*n, "nodes", "a list of node names or x positions");
+    } else {
+      for (std::size_t i = 0; i < a->size(); ++i)
+        if (auto node = resolve_node(ctx, rotor, (*a)[i], fmt::format("{}[{}]", s.key_path("nodes"), i), false))
+          p.nodes.push_back(*node);
+    }
+  }
+  s.finish();
+}
+
 }  // namespace
 
-void read_runup(Section s, RunupSpec& r) {
+void read_runup(Section s, const RotorSpec& rotor, RunupSpec& r) {
   Context& ctx = s.context();
   r.profile = s.choice<SpeedProfileKind>("profile",
                                          {{"constant", SpeedProfileKind::kConstant},
@@ -123,6 +160,8 @@ void read_runup(Section s, RunupSpec& r) {
   r.rtol = s.quantity_or("rtol", QuantityKind::kDimensionless, r.rtol, kPositive);
   r.atol = s.quantity_or("atol", QuantityKind::kLength, r.atol, kPositive);
   read_record(s, r);
+  if (const auto* t = s.subtable("perturbation"))
+    read_perturbation(Section(ctx, *t, s.key_path("perturbation")), rotor, r.perturbation);
   ignore_other_profile(s, hints);
   s.finish(hints);
 }

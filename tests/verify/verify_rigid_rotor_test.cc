@@ -1,0 +1,59 @@
+// `whirl verify` on a rigid rotor in short bearings on a 50 Hz/s linear ramp
+// (cases/rigid_rotor_short_bearing.toml) against Lund's criterion (Lund 1966; Friswell et al.
+// 2010, Sec. 5.5-5.6, closed form in support/short_bearing_stability.h): the run-up's lag-free
+// onset (its measured growth rate crossing zero) within 3 % of the criterion, verify agreeing
+// with the default tolerance, and the onset reproducible within 1 % for rtol 3e-7 to 3e-6.
+// The threshold-crossing onset lags the criterion by the growth time (README, "Why the
+// run-up onset lags"): it is reported, and asserted to lie above the lag-free one.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <numbers>
+
+#include "support/cli_run.h"
+#include "support/short_bearing_stability.h"
+
+namespace whirl::test {
+namespace {
+
+nlohmann::json verify(const std::string& extra, int* exit_code) {
+  const CliRun run = run_whirl("verify " + source_case("rigid_rotor_short_bearing.toml") + " --quiet --json " + extra);
+  *exit_code = run.exit_code;
+  EXPECT_FALSE(run.out.empty()) << run.err;
+  return nlohmann::json::parse(run.out);
+}
+
+double lund_onset_hz() {
+  const double load = kRotorMass * kGravity, two_pi = 2 * std::numbers::pi;
+  return rigid_rotor_threshold(ShortBearingGeometry{}, kRotorMass, load, two_pi * 60, two_pi * 2000) / two_pi;
+}
+
+TEST(VerifyRigidRotor, LagFreeOnsetMatchesLundsCriterion) {
+  int code = -1;
+  const auto j = verify("", &code);
+  EXPECT_EQ(code, 0) << j.dump(2);
+  EXPECT_TRUE(j["agree"].get<bool>());
+  EXPECT_LE(j["tolerance"].get<double>(), 0.05);
+  const double lund = lund_onset_hz();
+  EXPECT_NEAR(j["linear_onset_speed_hz"].get<double>(), lund, 1e-5 * lund);
+  ASSERT_TRUE(j["runup_growth_onset_speed_hz"].is_number()) << j.dump(2);
+  EXPECT_NEAR(j["runup_growth_onset_speed_hz"].get<double>(), lund, 0.03 * lund);
+  EXPECT_GT(j["runup_onset_speed_hz"].get<double>(), j["runup_growth_onset_speed_hz"].get<double>());
+  ASSERT_GE(j["growth_rates"].size(), 3u);
+  for (const auto& g : j["growth_rates"]) EXPECT_GT(g["measured_per_s"].get<double>(), 0.0);
+  EXPECT_EQ(j["perturbation"]["seed"].get<int>(), 1);
+}
+
+TEST(VerifyRigidRotor, LagFreeOnsetIsReproducibleOverTheTolerances) {
+  int code = -1;
+  const double reference = verify("", &code)["runup_growth_onset_speed_hz"].get<double>();
+  for (const char* rtol : {"3e-7", "3e-6"}) {
+    const auto j = verify(std::string("--set runup.rtol=") + rtol, &code);
+    ASSERT_TRUE(j["runup_growth_onset_speed_hz"].is_number()) << rtol;
+    EXPECT_NEAR(j["runup_growth_onset_speed_hz"].get<double>(), reference, 0.01 * reference) << "rtol " << rtol;
+  }
+}
+
+}  // namespace
+}  // namespace whirl::test
