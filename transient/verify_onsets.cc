@@ -108,13 +108,16 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
     }
     v.growth_onset_speed_hz = analysis->growth.onset_speed_hz;
   }
+  const bool growth = options.onset == VerifyOnset::kGrowth;
+  const std::optional<double>& compared = growth ? v.growth_onset_speed_hz : v.runup_speed_hz;
   v.relative_difference = relative(v.growth_onset_speed_hz, v.linear_speed_hz);
   v.threshold_relative_difference = relative(v.runup_speed_hz, v.linear_speed_hz);
-  v.onsets_agree = v.linear_speed_hz || v.growth_onset_speed_hz ? v.relative_difference <= options.tolerance
-                                                                 : true;  // neither has an onset
+  v.onsets_agree = v.linear_speed_hz || compared ? relative(compared, v.linear_speed_hz) <= options.tolerance
+                                                 : true;  // neither has an onset
   compare_growth(campbell, analysis, v);
-  // Nothing to compare (no growth, or no linear value at its speeds) is left to the onsets.
-  v.growth_agree = std::isnan(v.growth_difference) || v.growth_difference <= options.growth_tolerance;
+  // Nothing to compare (no growth, or no linear value at its speeds) is left to the onsets;
+  // the threshold comparison reports the growth rates without judging them.
+  v.growth_agree = !growth || std::isnan(v.growth_difference) || v.growth_difference <= options.growth_tolerance;
   v.agree = v.onsets_agree && v.growth_agree;
   if (runup.status == RunupStatus::kInterrupted) {
     v.status = VerifyStatus::kRunupInterrupted;

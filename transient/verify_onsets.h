@@ -18,7 +18,8 @@
 namespace whirl {
 
 struct VerifyOptions {
-  // Largest |growth onset - linear onset| / linear onset that still agrees (CaseSpec::verify).
+  VerifyOnset onset = VerifyOnset::kGrowth;  // the run-up onset compared (CaseSpec::verify)
+  // Largest |run-up onset - linear onset| / linear onset that still agrees (CaseSpec::verify).
   double tolerance = 0.05;
   // Largest RMS(measured - linear) / RMS(linear) of the growth rates that still agrees.
   double growth_tolerance = 0.25;

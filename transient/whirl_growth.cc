@@ -3,6 +3,7 @@
 
 #include "transient/onset_detection.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -11,10 +12,13 @@
 namespace whirl {
 namespace {
 
-double median_amplitude(const std::vector<SubsynchronousPeak>& peaks) {
+// The median peak of the windows before the first one at or above the ceiling.
+double median_amplitude(const std::vector<SubsynchronousPeak>& peaks, double ceiling) {
   std::vector<double> a;
-  for (const auto& p : peaks)
+  for (const auto& p : peaks) {
+    if (p.bin >= 0 && p.amplitude >= ceiling) break;
     if (p.bin >= 0 && p.amplitude > 0.0) a.push_back(p.amplitude);
+  }
   if (a.empty()) return 0.0;
   std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
   return a[a.size() / 2];
@@ -49,6 +53,26 @@ std::pair<int, int> growth_windows(const std::vector<SubsynchronousPeak>& peaks,
   return {first, last};
 }
 
+// The onset of s = a (speed - onset) from ln A itself, without differentiating it:
+// ln A(t) = c + a (Phi(t) - onset t) with Phi the integral of the speed, a linear least-squares
+// fit of ln A on (1, Phi, t) over the windows [first, last), for any speed profile.
+void fit_onset(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peaks, int first, int last,
+               WhirlGrowth& g) {
+  const int n = last - first;
+  Eigen::MatrixXd design(n, 3);
+  Eigen::VectorXd log_a(n);
+  double phi = 0.0;
+  for (int j = first; j < last; ++j) {
+    if (j > first) phi += 0.5 * (s.speeds_hz[j] + s.speeds_hz[j - 1]) * (s.times[j] - s.times[j - 1]);
+    const double t = s.times[j] - s.times[first];
+    design.row(j - first) << 1.0, phi, t;
+    log_a(j - first) = std::log(peaks[j].amplitude);
+  }
+  const Eigen::Vector3d c = design.colPivHouseholderQr().solve(log_a);
+  g.rate_slope = c(1);
+  if (c(1) > 0.0 && std::isfinite(c(1)) && std::isfinite(c(2))) g.onset_speed_hz = -c(2) / c(1);
+}
+
 }  // namespace
 
 WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peaks,
@@ -57,9 +81,9 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
     throw std::invalid_argument(fmt::format("whirl growth: clearance {} m, ceiling {}, floor factor {}; expected "
                                             "> 0, > 0 and > 1", o.clearance, o.ceiling, o.floor_factor));
   WhirlGrowth g;
-  g.seed_level = median_amplitude(peaks);
-  g.floor = o.floor_factor * g.seed_level;
   g.ceiling = o.ceiling * o.clearance;
+  g.seed_level = median_amplitude(peaks, g.ceiling);
+  g.floor = o.floor_factor * g.seed_level;
   if (peaks.empty() || !(g.floor < g.ceiling)) return g;
   const auto [first, last] = growth_windows(peaks, g.floor, g.ceiling);
   if (last - first < o.min_windows) return g;
@@ -73,20 +97,7 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
     if (t.size() < 3) continue;
     g.samples.push_back({s.times[j], s.speeds_hz[j], peaks[j].frequency_hz, peaks[j].amplitude, slope(t, log_a)});
   }
-  if (g.samples.size() < 2) return g;
-  std::vector<double> speed, rate;
-  for (const auto& x : g.samples) {
-    speed.push_back(x.speed_hz);
-    rate.push_back(x.rate_per_s);
-  }
-  g.rate_slope = slope(speed, rate);
-  if (!(g.rate_slope > 0.0) || !std::isfinite(g.rate_slope)) return g;
-  double mean_speed = 0, mean_rate = 0;
-  for (std::size_t i = 0; i < speed.size(); ++i) {
-    mean_speed += speed[i] / speed.size();
-    mean_rate += rate[i] / rate.size();
-  }
-  g.onset_speed_hz = mean_speed - mean_rate / g.rate_slope;
+  fit_onset(s, peaks, first, last, g);
   return g;
 }
 

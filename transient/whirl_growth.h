@@ -2,10 +2,11 @@
 // tracked subsynchronous spectrogram peak (onset_detection.h); for a whirl x = A e^{s t}
 // cos(w t), a window's transform is e^{s t_mid} times a constant, so d ln A / dt of the
 // peak is the growth rate s exactly while s and w change slowly. It is taken where the
-// growth is linear: above floor_factor x the seed level (the median peak of the run, which
-// the seeding perturbation sets) and below ceiling x the film clearance, in the windows
-// before the whirl first passes the ceiling. The lag-free onset is the speed where a
-// straight line through (speed, rate) of those windows crosses zero.
+// growth is linear: above floor_factor x the seed level (the median peak before the whirl
+// first passes the ceiling, which the seeding perturbation sets) and below ceiling x the film
+// clearance, before the whirl first passes the ceiling. The lag-free onset is the zero of
+// s = a (speed - onset) fitted to those windows through ln A itself:
+// ln A = c + a (integral of speed dt - onset t), linear in (c, a, a onset).
 #pragma once
 
 #include <optional>
@@ -23,7 +24,7 @@ struct GrowthOptions {
   double ceiling = 0.1;        // upper bound: this fraction of the clearance
   // Half-width of the least-squares slope of ln A, s; about half a spectrogram window.
   double slope_half_width = 0.05;
-  int min_windows = 4;         // fewer linear-growth windows: no growth measured
+  int min_windows = 3;         // fewer linear-growth windows: no growth measured
 };
 
 struct GrowthSample {
@@ -36,8 +37,8 @@ struct WhirlGrowth {
   double seed_level = 0.0;  // median subsynchronous peak of the run
   double floor = 0.0, ceiling = 0.0;  // the linear-growth band, unit of the signal
   std::vector<GrowthSample> samples;  // the linear-growth windows, in time order
-  // Zero of the line rate = a (speed - onset) fitted to the samples; absent without
-  // samples or with a slope a <= 0.
+  // Zero of the fitted rate = a (speed - onset); absent without enough windows or with a
+  // slope a <= 0.
   std::optional<double> onset_speed_hz;
   double rate_slope = 0.0;  // a, 1/s per Hz
 };

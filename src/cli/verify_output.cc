@@ -128,6 +128,7 @@ nlohmann::json verify_json(const std::string& name, const VerifyResult& v) {
           {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
           {"relative_difference", number(v.relative_difference)},
           {"threshold_relative_difference", number(v.threshold_relative_difference)},
+          {"onset_compared", v.options.onset == VerifyOnset::kGrowth ? "growth" : "threshold"},
           {"tolerance", v.options.tolerance},
           {"growth_rates", growth},
           {"growth_difference", number(v.growth_difference)},
@@ -151,7 +152,7 @@ VerifyReport verify_model(const CommandContext& context, const Model& model) {
   const RunupExecution run = execute_runup(context, model, runup);
   const RunupAnalysis* analysis = run.analysis ? &*run.analysis : nullptr;
   VerifyReport report;
-  const VerifyOptions options{spec.verify.tolerance, spec.verify.growth_tolerance};
+  const VerifyOptions options{spec.verify.onset, spec.verify.tolerance, spec.verify.growth_tolerance};
   const VerifyResult& v = report.outcome =
       compare_onsets(campbell, run.result, analysis, options, runup.perturbation);
   report.summary = verify_json(spec.name, v);

@@ -61,6 +61,9 @@ void read_spectrogram(Section s, SpectrogramSpec& g) {
 }
 
 void read_verify(Section s, VerifySpec& verify) {
+  verify.onset = s.choice<VerifyOnset>("onset", {{"growth", VerifyOnset::kGrowth}, {"threshold", VerifyOnset::kThreshold}},
+                                       verify.onset)
+                     .value_or(verify.onset);
   verify.tolerance =
       s.quantity_or("tolerance", QuantityKind::kDimensionless, verify.tolerance, kPositive);
   verify.growth_tolerance = s.quantity_or("growth_tolerance", QuantityKind::kDimensionless,

@@ -199,7 +199,13 @@ struct SpectrogramSpec {
   double threshold = 0.01;  // onset threshold, fraction of the clearance
 };
 
+// Which run-up onset verify compares with the linear one: the lag-free one where the measured
+// growth rate crosses zero (with the growth rates against Re lambda), or the threshold
+// crossing (the comparison before issue 17; see the Laval cases for why they keep it).
+enum class VerifyOnset { kGrowth, kThreshold };
+
 struct VerifySpec {
+  VerifyOnset onset = VerifyOnset::kGrowth;
   // Largest |growth onset - linear onset| / linear onset that agrees, and the largest
   // RMS difference of the measured and linear growth rates relative to their RMS.
   double tolerance = 0.05;

@@ -1,6 +1,8 @@
-// Unit tests of compare_onsets (transient/verify_onsets.h): agreement within the tolerance,
-// disagreement beyond it, no onset on either side, one onset missing, and the order of the
-// statuses (run-up interrupted or failed before a failed Campbell sweep).
+// Unit tests of compare_onsets (transient/verify_onsets.h): the lag-free (growth) onset
+// agreeing within the tolerance, disagreeing beyond it, no onset on either side, one onset
+// missing, the growth rates against Re lambda interpolated on the sweep, the verify run-up's
+// perturbation, and the order of the statuses (run-up interrupted or failed before a failed
+// Campbell sweep).
 #include "transient/verify_onsets.h"
 
 #include <gtest/gtest.h>
@@ -17,13 +19,24 @@ CampbellResult sweep_with_onset(double speed_hz, double frequency_hz) {
   Crossing onset;
   onset.speed_hz = speed_hz;
   onset.frequency_hz = frequency_hz;
+  onset.mode_id = 0;
   c.onset = onset;
   c.crossings = {onset};
+  // Mode 0: Re lambda = 0.5 (speed - onset) 1/s per Hz at the three speeds.
+  TrackedMode m;
+  m.id = 0;
+  for (double s : c.speeds_hz) {
+    m.real_part.push_back(0.5 * (s - speed_hz));
+    m.damping_ratio.push_back(-0.01 * (s - speed_hz));
+  }
+  c.modes = {m};
   return c;
 }
 
+// A threshold onset at speed_hz and a growth onset 10 Hz below it.
 RunupAnalysis analysis_with_onset(double speed_hz, double frequency_hz) {
   RunupAnalysis a;
+  a.growth.onset_speed_hz = speed_hz - 10.0;
   WhirlEvent before;  // not an onset: ignored
   before.kind = WhirlEventKind::kFrequencyChange;
   before.speed_hz = 10.0;
@@ -42,10 +55,12 @@ VerifyOptions tolerance(double t) {
 
 TEST(VerifyOnsets, OnsetsWithinTheToleranceAgree) {
   const RunupAnalysis a = analysis_with_onset(220.0, 100.0);
-  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.15));
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.06));
   EXPECT_EQ(v.status, VerifyStatus::kAgree);
   EXPECT_TRUE(v.agree);
-  EXPECT_DOUBLE_EQ(v.relative_difference, 0.1);
+  EXPECT_DOUBLE_EQ(v.relative_difference, 0.05);  // the growth onset, 210 Hz
+  EXPECT_DOUBLE_EQ(v.threshold_relative_difference, 0.1);
+  EXPECT_EQ(*v.growth_onset_speed_hz, 210.0);
   EXPECT_EQ(*v.linear_speed_hz, 200.0);
   EXPECT_EQ(*v.linear_frequency_hz, 95.0);
   EXPECT_EQ(*v.runup_speed_hz, 220.0);
@@ -55,9 +70,38 @@ TEST(VerifyOnsets, OnsetsWithinTheToleranceAgree) {
 
 TEST(VerifyOnsets, OnsetsBeyondTheToleranceDisagree) {
   const RunupAnalysis a = analysis_with_onset(220.0, 100.0);
-  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.05));
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.04));
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
   EXPECT_FALSE(v.agree);
+  EXPECT_FALSE(v.onsets_agree);
+}
+
+TEST(VerifyOnsets, GrowthRatesAreComparedWithReLambdaAtTheSameSpeeds) {
+  RunupAnalysis a = analysis_with_onset(210.0, 100.0);
+  a.growth.onset_speed_hz = 200.0;
+  // Re lambda at 250 Hz: between the sweep's 200 (onset, 0) and 300 Hz (50): 25 1/s.
+  a.growth.samples = {{0.0, 250.0, 120.0, 1e-6, 25.0 * 1.1}, {0.0, 350.0, 120.0, 1e-6, 1.0}};
+  VerifyOptions o = tolerance(0.05);
+  o.growth_tolerance = 0.15;
+  VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, o);
+  ASSERT_EQ(v.growth_rates.size(), 1u);  // 350 Hz lies outside the sweep
+  EXPECT_DOUBLE_EQ(v.growth_rates[0].linear_per_s, 25.0);
+  EXPECT_DOUBLE_EQ(v.growth_rates[0].measured_per_s, 27.5);
+  EXPECT_NEAR(v.growth_difference, 0.1, 1e-12);
+  EXPECT_TRUE(v.agree);
+  o.growth_tolerance = 0.05;
+  v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, o);
+  EXPECT_TRUE(v.onsets_agree);
+  EXPECT_FALSE(v.growth_agree);
+  EXPECT_EQ(v.status, VerifyStatus::kDisagree);
+}
+
+TEST(VerifyOnsets, VerifyRunupsAreSeededUnlessTheCaseSaysNo) {
+  RunupSpec r;
+  EXPECT_TRUE(verify_runup_spec(r).perturbation.enabled);
+  r.perturbation.given = true;  // [runup.perturbation] enabled = false
+  r.perturbation.enabled = false;
+  EXPECT_FALSE(verify_runup_spec(r).perturbation.enabled);
 }
 
 TEST(VerifyOnsets, NoOnsetOnEitherSideAgrees) {
@@ -71,13 +115,15 @@ TEST(VerifyOnsets, NoOnsetOnEitherSideAgrees) {
 }
 
 TEST(VerifyOnsets, AnOnsetOnOneSideOnlyDisagrees) {
-  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, nullptr, tolerance(0.15));
+  RunupAnalysis a = analysis_with_onset(220.0, 100.0);
+  a.growth.onset_speed_hz.reset();  // a threshold onset alone does not count
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.15));
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
   EXPECT_TRUE(std::isnan(v.relative_difference));
 }
 
 TEST(VerifyOnsets, RunupStatusComesBeforeTheCampbellSweepsAndKeepsTheComparison) {
-  const RunupAnalysis a = analysis_with_onset(210.0, 100.0);
+  const RunupAnalysis a = analysis_with_onset(215.0, 100.0);
   CampbellResult failed = sweep_with_onset(200.0, 95.0);
   failed.status[1] = {false, "speed 200 Hz: film closed"};
   RunupResult interrupted;

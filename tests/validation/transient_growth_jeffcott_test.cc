@@ -52,7 +52,7 @@ TEST(JeffcottRunupGrowth, GrowthRateIsReLambdaAndOnsetIsCOmegaNOverQ) {
   const Spectrogram s = compute_spectrogram(signal, r.recording.column("speed"), spec.runup.sample_rate,
                                             spec.spectrogram);
   GrowthOptions g;
-  g.clearance = 1e-3;  // a linear rotor has none: the ceiling 5e-5 m lies far above the seed
+  g.clearance = 1e-3;  // a linear rotor has none: the ceiling 1e-4 m lies far above the seed
   const WhirlGrowth growth = measure_growth(s, subsynchronous_peaks(s, OnsetOptions{}), g);
   int compared = 0;
   for (const GrowthSample& x : growth.samples) {

@@ -1,7 +1,8 @@
-// `whirl verify` on the paper's Laval rotor (App. A.1): the linear onset of instability and
-// the onset of subsynchronous whirl in the nonlinear run-up agree within [verify].tolerance.
-// The shipped cases' run-ups end shortly after the onset region; the Campbell sweep is cut
-// to the same speeds here (23 speeds up to 600 Hz), to keep CI within a few minutes.
+// `whirl verify` on the paper's Laval rotor (App. A.1): the run-up's lag-free onset (its
+// measured growth rate crossing zero) agrees with the linear onset within [verify].tolerance
+// (<= 0.05), and with less than half of it here, and the measured growth rates agree with
+// Re lambda. The shipped cases' run-ups end shortly after the onset region; the Campbell
+// sweep is cut to the same speeds here (23 speeds up to 600 Hz), to keep CI within minutes.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -20,37 +21,47 @@ nlohmann::json verify(const std::string& case_name, int* exit_code) {
   return nlohmann::json::parse(run.out);
 }
 
+// The checks both cases share: agreement with margin, the growth comparison, the seed.
+void expect_agreement(const nlohmann::json& j) {
+  EXPECT_TRUE(j["agree"].get<bool>()) << j.dump(2);
+  EXPECT_LE(j["tolerance"].get<double>(), 0.05);
+  ASSERT_TRUE(j["linear_onset_speed_hz"].is_number());
+  ASSERT_TRUE(j["runup_growth_onset_speed_hz"].is_number());
+  EXPECT_LT(j["relative_difference"].get<double>(), 0.5 * j["tolerance"].get<double>());
+  ASSERT_GE(j["growth_rates"].size(), 3u);
+  EXPECT_LE(j["growth_difference"].get<double>(), j["growth_tolerance"].get<double>());
+  EXPECT_TRUE(j["perturbation"].is_object());
+  // The threshold-crossing onset is reported; it lags (growth time during the ramp) and never
+  // leads by more than a spectrogram window's speed change.
+  ASSERT_TRUE(j["runup_onset_speed_hz"].is_number());
+  EXPECT_GT(j["runup_onset_speed_hz"].get<double>(), 0.95 * j["linear_onset_speed_hz"].get<double>());
+}
+
 TEST(VerifyLaval, CircularLinearAndRunupOnsetsAgree) {
   int code = -1;
   const auto j = verify("laval_circular.toml", &code);
   EXPECT_EQ(code, 0) << j.dump(2);
-  EXPECT_TRUE(j["agree"].get<bool>());
-  ASSERT_TRUE(j["linear_onset_speed_hz"].is_number());
-  ASSERT_TRUE(j["runup_onset_speed_hz"].is_number());
-  EXPECT_LE(j["relative_difference"].get<double>(), j["tolerance"].get<double>());
-  // The run-up onset lags the linear one (growth time during the ramp), never leads it by
-  // more than a spectrogram window's speed change.
-  EXPECT_GT(j["runup_onset_speed_hz"].get<double>(), 0.95 * j["linear_onset_speed_hz"].get<double>());
+  expect_agreement(j);
   // Oil whirl: the whirl frequency at the onset is close to half the running speed.
   const double ratio = j["linear_frequency_hz"].get<double>() / j["linear_onset_speed_hz"].get<double>();
   EXPECT_NEAR(ratio, 0.5, 0.05);
 }
 
-// The paper (Sec. 3.1, Fig. 7b) finds no self-excited motion with three lobes of 10 %; whirl's
-// films do not reproduce that (README, "Reproducing the paper"): the lobes raise the onset
-// by about a fifth. What is asserted here is whirl's own consistency: the
-// linear analysis and the run-up agree on the 3-lobe case too, and the lobes raise the onset.
+// The paper (Sec. 3.1, Fig. 7b) finds no self-excited motion with three lobes of 10 %; with
+// App. A.1's parameters whirl's films find that the lobes raise the onset and do not remove
+// it (decided, README "Reproducing the paper"). Asserted: both analyses agree on the 3-lobe
+// case too, and the lobes raise the onset by more than 10 %.
 TEST(VerifyLaval, ThreeLobeOnsetsAgreeAndLieAboveTheCircularOnset) {
   int code = -1;
   const auto lobed = verify("laval_3lobe.toml", &code);
   EXPECT_EQ(code, 0) << lobed.dump(2);
-  EXPECT_TRUE(lobed["agree"].get<bool>());
-  ASSERT_TRUE(lobed["linear_onset_speed_hz"].is_number());
+  expect_agreement(lobed);
   const CliRun circular = run_whirl("campbell " + source_case("laval_circular.toml") +
                                     " --quiet --json --speeds 50:600:23");
   ASSERT_EQ(circular.exit_code, 0) << circular.err;
   const double circular_onset = nlohmann::json::parse(circular.out)["onset"]["speed_hz"].get<double>();
   EXPECT_GT(lobed["linear_onset_speed_hz"].get<double>(), 1.1 * circular_onset);
+  EXPECT_GT(lobed["runup_growth_onset_speed_hz"].get<double>(), 1.1 * circular_onset);
 }
 
 }  // namespace
