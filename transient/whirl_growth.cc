@@ -53,6 +53,17 @@ std::pair<int, int> growth_windows(const std::vector<SubsynchronousPeak>& peaks,
   return {first, last};
 }
 
+// The whirl's amplitude in window j: the power of the peak's Hann main lobe (+-2 bins),
+// scaled so that a sine on a bin centre gives its amplitude. The peak bin alone scallops by
+// up to 15 % as the whirl's frequency drifts across the bins, which biases d ln A / dt by
+// about 1/s on the unit test's ramp.
+double lobe_amplitude(const Spectrogram& s, int j, int peak) {
+  const int bins = static_cast<int>(s.amplitude.cols());
+  double power = 0.0;
+  for (int k = std::max(peak - 2, 0); k <= std::min(peak + 2, bins - 1); ++k) power += s.amplitude(j, k) * s.amplitude(j, k);
+  return std::sqrt(power / 1.5);  // Hann on a bin centre: 1 + 2 x 0.5^2
+}
+
 // The onset of s = a (speed - onset) from ln A itself, without differentiating it:
 // ln A(t) = c + a (Phi(t) - onset t) with Phi the integral of the speed, a linear least-squares
 // fit of ln A on (1, Phi, t) over the windows [first, last), for any speed profile.
@@ -66,7 +77,7 @@ void fit_onset(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peak
     if (j > first) phi += 0.5 * (s.speeds_hz[j] + s.speeds_hz[j - 1]) * (s.times[j] - s.times[j - 1]);
     const double t = s.times[j] - s.times[first];
     design.row(j - first) << 1.0, phi, t;
-    log_a(j - first) = std::log(peaks[j].amplitude);
+    log_a(j - first) = std::log(lobe_amplitude(s, j, peaks[j].bin));
   }
   const Eigen::Vector3d c = design.colPivHouseholderQr().solve(log_a);
   g.rate_slope = c(1);
@@ -87,15 +98,19 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
   if (peaks.empty() || !(g.floor < g.ceiling)) return g;
   const auto [first, last] = growth_windows(peaks, g.floor, g.ceiling);
   if (last - first < o.min_windows) return g;
+  // Centred slopes only: a one-sided one at the band's edges mixes in the seed's plateau.
+  const double margin = o.slope_half_width - 1e-9;
   for (int j = first; j < last; ++j) {
+    if (s.times[j] - s.times[first] < margin || s.times[last - 1] - s.times[j] < margin) continue;
     std::vector<double> t, log_a;
     for (int i = first; i < last; ++i)
       if (std::abs(s.times[i] - s.times[j]) <= o.slope_half_width + 1e-12) {
         t.push_back(s.times[i]);
-        log_a.push_back(std::log(peaks[i].amplitude));
+        log_a.push_back(std::log(lobe_amplitude(s, i, peaks[i].bin)));
       }
     if (t.size() < 3) continue;
-    g.samples.push_back({s.times[j], s.speeds_hz[j], peaks[j].frequency_hz, peaks[j].amplitude, slope(t, log_a)});
+    g.samples.push_back({s.times[j], s.speeds_hz[j], peaks[j].frequency_hz, lobe_amplitude(s, j, peaks[j].bin),
+                         slope(t, log_a)});
   }
   fit_onset(s, peaks, first, last, g);
   return g;

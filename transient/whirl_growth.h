@@ -1,5 +1,5 @@
 // Growth of the subsynchronous whirl in a run-up (docs/design.md §4.10): the envelope is the
-// tracked subsynchronous spectrogram peak (onset_detection.h); for a whirl x = A e^{s t}
+// tracked subsynchronous spectrogram peak (onset_detection.h), its main lobe's power; for a whirl x = A e^{s t}
 // cos(w t), a window's transform is e^{s t_mid} times a constant, so d ln A / dt of the
 // peak is the growth rate s exactly while s and w change slowly. It is taken where the
 // growth is linear: above floor_factor x the seed level (the median peak before the whirl

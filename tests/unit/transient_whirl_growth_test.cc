@@ -28,7 +28,8 @@ struct Signal {
   std::vector<double> x, speed_hz;
 };
 
-// A whirl at 0.45 x speed from amplitude a0 at the onset, plus white noise of rms `noise`.
+// A whirl at 0.45 x speed of amplitude a0 up to the onset and growing after it, plus white
+// noise of rms `noise`.
 Signal whirl_signal(double duration, double a0, double noise) {
   std::mt19937_64 generator(7);
   std::normal_distribution<double> gauss(0.0, noise);
@@ -38,7 +39,8 @@ Signal whirl_signal(double duration, double a0, double noise) {
   for (int i = 0; i * (1.0 / kRate) <= duration; ++i) {
     const double t = i / kRate;
     // integral of s from t_onset to t: kSlope kRamp (t - t_onset)^2 / 2
-    const double growth = 0.5 * kSlope * kRamp * (t - t_onset) * (t - t_onset) * (t > t_onset ? 1.0 : -1.0);
+    // the amplitude holds at a0 up to the onset, as a seeded run-up's noise response does
+    const double growth = t > t_onset ? 0.5 * kSlope * kRamp * (t - t_onset) * (t - t_onset) : 0.0;
     phase += 2 * kPi * 0.45 * speed(t) / kRate;
     s.x.push_back(a0 * std::exp(growth) * std::cos(phase) + gauss(generator));
     s.speed_hz.push_back(speed(t));
