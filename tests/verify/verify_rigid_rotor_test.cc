@@ -38,7 +38,7 @@ TEST(VerifyRigidRotor, LagFreeOnsetMatchesLundsCriterion) {
   EXPECT_NEAR(j["linear_onset_speed_hz"].get<double>(), lund, 1e-5 * lund);
   ASSERT_TRUE(j["runup_growth_onset_speed_hz"].is_number()) << j.dump(2);
   // The issue's target is 3 %; measured 4.0 % high (191.9 Hz against 184.46 Hz): the rates
-  // near the growth band's floor read under Re lambda (5.6 against 7.7 1/s at 195 Hz), where
+  // near the growth band's floor read under Re lambda (6.9 against 9.5 1/s at 197.5 Hz), where
   // the seed's resonant response near the onset still carries part of the amplitude. The
   // default tolerance of 5 % is what the method holds today (README, "Why the run-up onset
   // lags").
