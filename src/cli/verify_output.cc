@@ -176,14 +176,15 @@ std::string describe_verify(const std::string& case_name, const VerifyResult& v)
     return x ? fmt::format("{:.5g} Hz", *x) : std::string("none in the speed range");
   };
   const auto percent = [](double x) { return std::isnan(x) ? std::string("-") : fmt::format("{:.1f} %", 100 * x); };
-  return fmt::format("{}: linear onset {} (whirl {}), run-up growth onset {}: difference {} (tolerance {}); "
-                     "growth rates at {} speeds: difference {} (tolerance {}); threshold onset {} (whirl {}, "
-                     "{} above): {}",
+  const bool growth = v.options.onset == VerifyOnset::kGrowth;
+  return fmt::format("{}: linear onset {} (whirl {}), run-up growth onset {} (difference {}), threshold onset {} "
+                     "(whirl {}, difference {}); {} onset compared, tolerance {}; growth rates at {} speeds: "
+                     "difference {} (tolerance {}{}): {}",
                      case_name, show(v.linear_speed_hz), show(v.linear_frequency_hz), show(v.growth_onset_speed_hz),
-                     percent(v.relative_difference), percent(v.options.tolerance), v.growth_rates.size(),
-                     percent(v.growth_difference), percent(v.options.growth_tolerance), show(v.runup_speed_hz),
-                     show(v.runup_frequency_hz), percent(v.threshold_relative_difference),
-                     v.agree ? "AGREE" : "DISAGREE");
+                     percent(v.relative_difference), show(v.runup_speed_hz), show(v.runup_frequency_hz),
+                     percent(v.threshold_relative_difference), growth ? "growth" : "threshold",
+                     percent(v.options.tolerance), v.growth_rates.size(), percent(v.growth_difference),
+                     percent(v.options.growth_tolerance), growth ? "" : ", not judged", v.agree ? "AGREE" : "DISAGREE");
 }
 
 }  // namespace whirl::cli
