@@ -82,15 +82,19 @@ void read_perturbation(Section s, const RotorSpec& rotor, PerturbationSpec& p) {
     if (a != nullptr && a->size() == 2) {
       const auto low = ctx.quantity((*a)[0], s.key_path("band") + "[0]", QuantityKind::kFrequency, kPositive);
       const auto high = ctx.quantity((*a)[1], s.key_path("band") + "[1]", QuantityKind::kFrequency, kPositive);
-      if (low && high && !(*high > *low)) s.bad(*band, "band", "[low, high] with high > low");
-      p.band_low_hz = low.value_or(p.band_low_hz);
-      p.band_high_hz = high.value_or(p.band_high_hz);
+      if (low && high && !(*high > *low)) {
+        s.bad(*band, "band", "[low, high] with high > low");
+      } else if (low && high) {
+        p.band_low_hz = *low;
+        p.band_high_hz = *high;
+      }
     }
   }
   p.line_spacing_hz =
       s.quantity_or("line_spacing", QuantityKind::kFrequency, p.line_spacing_hz, kPositive);
-  if (p.line_spacing_hz > p.band_high_hz - p.band_low_hz)
-    ctx.add(*s.get("line_spacing"), fmt::format("{} = {} Hz; expected <= the band's width ({} Hz)",
+  const auto* spacing = s.get("line_spacing");
+  if (spacing != nullptr && p.line_spacing_hz > p.band_high_hz - p.band_low_hz)
+    ctx.add(*spacing, fmt::format("{} = {} Hz; expected <= the band's width ({} Hz)",
                                                 s.key_path("line_spacing"), format_number(p.line_spacing_hz),
                                                 format_number(p.band_high_hz - p.band_low_hz)));
   p.seed = static_cast<std::uint64_t>(s.integer("seed", 0, false, 2147483647).value_or(static_cast<int>(p.seed)));

@@ -76,7 +76,7 @@ nodes = ["disk"]
 TEST(RunupReader, BadPerturbationValuesAreReported) {
   const auto p = problems_of(kCase + "[runup.perturbation]\nband = [400, 20]\nnodes = [\"shaft\"]\n");
   ASSERT_EQ(p.size(), 2u) << ::testing::PrintToString(p);
-  EXPECT_EQ(p[0].rfind("case.toml:27:8: runup.perturbation.band = [400, 20]; expected [low, high] with high > low", 0),
+  EXPECT_EQ(p[0].rfind("case.toml:28:8: runup.perturbation.band = [400, 20]; expected [low, high] with high > low", 0),
             0u) << p[0];
   EXPECT_NE(p[1].find("runup.perturbation.nodes[0] = \"shaft\"; expected a node name or an x position"),
             std::string::npos) << p[1];
