@@ -65,8 +65,16 @@ struct BearingSweep::Data {
 // The Campbell sweep of a model (request speeds, else the case's), linearized as the case says.
 // These two let the core's exceptions through (the public functions translate them).
 CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& request);
-// The run-up of a model from its equilibrium at the start speed, and its analysis.
-RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request);
+// The run-up of a model from its equilibrium at the start speed, and its analysis; runup
+// replaces the case's [runup] (verify's, with the seeding perturbation on).
+RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request,
+                                 const std::optional<RunupSpec>& runup = std::nullopt);
+
+// x as JSON, null when absent.
+template <class T>
+nlohmann::json optional_json(const std::optional<T>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
 
 nlohmann::json campbell_json(const CampbellResult& result);
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
@@ -77,8 +85,11 @@ ScreenDesignResult evaluate_design(const std::string& case_file, const std::vect
 // min_damping_speed_hz, wall_time_s and, for a swept design, onset_frequency_hz,
 // onset_mode_id, onset_below_range, speeds_hz and min_damping_curve (null for none).
 nlohmann::json design_result_json(const ScreenDesignResult& result);
-// The verify summary with the campbell and runup parts.
-nlohmann::json verify_json(const CaseSpec& spec, const VerifyResult& v, const CampbellResult& campbell,
-                           const RunupResult& runup, const RunupAnalysis* analysis);
+// The verify keys of docs/design.md §5 (README, "whirl verify") of one result, and the
+// summary: those keys with the campbell and runup parts.
+nlohmann::json verify_json(const std::string& case_name, const VerifyResult& v);
+nlohmann::json verify_summary_json(const std::string& case_name, const VerifyResult& v,
+                                   const CampbellResult& campbell, const RunupResult& runup,
+                                   const RunupAnalysis* analysis);
 
 }  // namespace whirl

@@ -22,13 +22,16 @@ std::vector<WhirlEventValue> event_values(const std::optional<RunupAnalysis>& an
 
 }  // namespace
 
-RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request) {
+RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request,
+                                 const std::optional<RunupSpec>& runup) {
   RunupOptions options;
+  options.runup = runup;
+  const RunupSpec& spec = runup ? *runup : model.spec.runup;
   // Start from the static equilibrium at the start speed (consistent initial conditions);
   // where there is none, from rest with the integrator's settling phase, and say so.
   try {
     ModelWorkspace ws = model.make_workspace();
-    options.initial_state = equilibrium_state(model, model.spec.runup.speed_start_hz, ws);
+    options.initial_state = equilibrium_state(model, spec.speed_start_hz, ws);
   } catch (const EquilibriumError& e) {
     tell(request, fmt::format("run-up starts from rest: {}", e.what()));
   }
@@ -49,7 +52,7 @@ RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request
   if (data.result.status != RunupStatus::kCompleted)
     tell(request, fmt::format("run-up {}: {}", to_string(data.result.status), data.result.message));
   try {
-    data.analysis = analyze_runup(data.result.recording, model, model.spec.runup.sample_rate);
+    data.analysis = analyze_runup(data.result.recording, model, spec.sample_rate);
   } catch (const std::invalid_argument& e) {
     tell(request, fmt::format("no spectrogram: {}", e.what()));
   }

@@ -11,11 +11,6 @@
 namespace whirl {
 namespace {
 
-template <class T>
-nlohmann::json optional_json(const std::optional<T>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 // The model of a design; a combination the builders reject (std::invalid_argument, e.g. a
 // film model without the chosen cavitation model) is bad input like the reader's verdicts.
 Model build_design(const std::string& case_file, const std::vector<std::string>& overrides) {

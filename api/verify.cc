@@ -1,5 +1,5 @@
-// verify(): the Campbell sweep and the run-up of a case, their onsets compared, and the
-// verify summary of docs/design.md §5.
+// verify(): the Campbell sweep and the seeded run-up of a case, their onsets and growth
+// rates compared, and the verify summary of docs/design.md §5.
 #include <cmath>
 
 #include "api/case_requirements.h"
@@ -8,25 +8,47 @@
 namespace whirl {
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
+nlohmann::json number_json(double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); }
+
+std::optional<double> optional_number(double x) { return std::isnan(x) ? std::nullopt : std::optional(x); }
 
 }  // namespace
 
-nlohmann::json verify_json(const CaseSpec& spec, const VerifyResult& v, const CampbellResult& campbell,
-                           const RunupResult& runup, const RunupAnalysis* analysis) {
-  return {{"case", spec.name},
+nlohmann::json verify_json(const std::string& name, const VerifyResult& v) {
+  nlohmann::json growth = nlohmann::json::array();
+  for (const GrowthComparison& g : v.growth_rates)
+    growth.push_back({{"speed_hz", g.speed_hz}, {"measured_per_s", g.measured_per_s}, {"linear_per_s", g.linear_per_s}});
+  const PerturbationSpec& p = v.perturbation;
+  return {{"case", name},
           {"linear_onset_speed_hz", optional_json(v.linear_speed_hz)},
           {"runup_onset_speed_hz", optional_json(v.runup_speed_hz)},
+          {"runup_growth_onset_speed_hz", optional_json(v.growth_onset_speed_hz)},
           {"linear_frequency_hz", optional_json(v.linear_frequency_hz)},
           {"runup_frequency_hz", optional_json(v.runup_frequency_hz)},
-          {"relative_difference", std::isnan(v.relative_difference) ? nlohmann::json(nullptr)
-                                                                    : nlohmann::json(v.relative_difference)},
-          {"tolerance", spec.verify.tolerance},
-          {"agree", v.agree},
-          {"campbell", campbell_json(campbell)},
-          {"runup", runup_json(runup, analysis)}};
+          {"relative_difference", number_json(v.relative_difference)},
+          {"threshold_relative_difference", number_json(v.threshold_relative_difference)},
+          {"onset_compared", v.options.onset == VerifyOnset::kGrowth ? "growth" : "threshold"},
+          {"tolerance", v.options.tolerance},
+          {"growth_rates", growth},
+          {"growth_difference", number_json(v.growth_difference)},
+          {"growth_tolerance", v.options.growth_tolerance},
+          {"perturbation",
+           p.enabled ? nlohmann::json{{"level", p.level},
+                                      {"band", {p.band_low_hz, p.band_high_hz}},
+                                      {"line_spacing_hz", p.line_spacing_hz},
+                                      {"seed", p.seed}}
+                     : nlohmann::json(nullptr)},
+          {"status", to_string(v.status)},
+          {"agree", v.agree}};
+}
+
+nlohmann::json verify_summary_json(const std::string& case_name, const VerifyResult& v,
+                                   const CampbellResult& campbell, const RunupResult& runup,
+                                   const RunupAnalysis* analysis) {
+  nlohmann::json summary = verify_json(case_name, v);
+  summary["campbell"] = campbell_json(campbell);
+  summary["runup"] = runup_json(runup, analysis);
+  return summary;
 }
 
 Verification verify(const Case& c, const VerifyRequest& request) {
@@ -36,17 +58,18 @@ Verification verify(const Case& c, const VerifyRequest& request) {
   CampbellDiagram diagram = numerical_errors_named("verify: campbell sweep", [&] {
     return campbell_of_model(model, request.campbell);
   });
-  auto run = std::make_shared<const RunupRecord::Data>(
-      numerical_errors_named("verify: run-up", [&] { return runup_of_model(model, request.runup); }));
+  const RunupSpec runup = verify_runup_spec(spec.runup);
+  auto run = std::make_shared<const RunupRecord::Data>(numerical_errors_named(
+      "verify: run-up", [&] { return runup_of_model(model, request.runup, runup); }));
   const RunupAnalysis* analysis = run->analysis ? &*run->analysis : nullptr;
-  const VerifyResult v = compare_onsets(diagram.data().result, run->result, analysis,
-                                        VerifyOptions{spec.verify.tolerance});
-  Verification out{to_string(v.status), v.agree, v.linear_speed_hz, v.runup_speed_hz,
-                   v.linear_frequency_hz, v.runup_frequency_hz,
-                   std::isnan(v.relative_difference) ? std::nullopt : std::optional(v.relative_difference),
-                   spec.verify.tolerance, diagram, RunupRecord(run),
-                   verify_json(spec, v, diagram.data().result, run->result, analysis).dump(2)};
-  return out;
+  const VerifyOptions options{spec.verify.onset, spec.verify.tolerance, spec.verify.growth_tolerance};
+  const VerifyResult v = compare_onsets(diagram.data().result, run->result, analysis, options, runup.perturbation);
+  std::vector<GrowthRateValue> growth;
+  for (const GrowthComparison& g : v.growth_rates) growth.push_back({g.speed_hz, g.measured_per_s, g.linear_per_s});
+  return {to_string(v.status), v.agree, v.linear_speed_hz, v.runup_speed_hz, v.growth_onset_speed_hz,
+          v.linear_frequency_hz, v.runup_frequency_hz, optional_number(v.relative_difference),
+          v.options.tolerance, std::move(growth), diagram, RunupRecord(run),
+          verify_summary_json(spec.name, v, diagram.data().result, run->result, analysis).dump(2)};
 }
 
 }  // namespace whirl

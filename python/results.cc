@@ -119,10 +119,23 @@ void bind_runup_and_verify(py::module_& m) {
       .def_readonly("status", &Verification::status, "'agree', 'disagree', 'runup_interrupted', ...")
       .def_readonly("agree", &Verification::agree, "Both onsets within the tolerance, or neither found.")
       .def_readonly("linear_onset_speed_hz", &Verification::linear_onset_speed_hz, "Hz or None.")
-      .def_readonly("runup_onset_speed_hz", &Verification::runup_onset_speed_hz, "Hz or None.")
+      .def_readonly("runup_onset_speed_hz", &Verification::runup_onset_speed_hz,
+                    "Where the run-up's whirl passes the detection threshold, Hz or None.")
+      .def_readonly("runup_growth_onset_speed_hz", &Verification::runup_growth_onset_speed_hz,
+                    "Where the run-up's measured growth rate crosses zero (lag-free), Hz or None.")
+      .def_property_readonly(
+          "growth_rates",
+          [](const Verification& v) {
+            py::list rows;
+            for (const GrowthRateValue& g : v.growth_rates)
+              rows.append(py::dict(py::arg("speed_hz") = g.speed_hz, py::arg("measured_per_s") = g.measured_per_s,
+                                   py::arg("linear_per_s") = g.linear_per_s));
+            return rows;
+          },
+          "Measured growth rates d ln A/dt against Re lambda: a list of dicts speed_hz, measured_per_s, linear_per_s.")
       .def_readonly("linear_frequency_hz", &Verification::linear_frequency_hz, "Hz or None.")
       .def_readonly("runup_frequency_hz", &Verification::runup_frequency_hz, "Hz or None.")
-      .def_readonly("relative_difference", &Verification::relative_difference, "|runup - linear| / linear or None.")
+      .def_readonly("relative_difference", &Verification::relative_difference, "|runup - linear| / linear of the onset [verify].onset compares, or None.")
       .def_readonly("tolerance", &Verification::tolerance, "[verify].tolerance.")
       .def_readonly("campbell", &Verification::campbell, "The Campbell sweep.")
       .def_readonly("runup", &Verification::runup, "The run-up.")

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "whirl/campbell.h"
 #include "whirl/runup.h"
@@ -15,13 +16,21 @@ struct VerifyRequest {
   RunupRequest runup;
 };
 
+// The run-up's measured whirl growth rate d ln A/dt beside Re lambda of the critical mode.
+struct GrowthRateValue {
+  double speed_hz = 0.0, measured_per_s = 0.0, linear_per_s = 0.0;
+};
+
 struct Verification {
   std::string status;  // "agree", "disagree", "runup_interrupted", "runup_failed", "campbell_failed"
   bool agree = false;
-  std::optional<double> linear_onset_speed_hz, runup_onset_speed_hz;
+  // runup_onset: where the whirl passes the threshold; runup_growth_onset: where its measured
+  // growth rate crosses zero (lag-free).
+  std::optional<double> linear_onset_speed_hz, runup_onset_speed_hz, runup_growth_onset_speed_hz;
   std::optional<double> linear_frequency_hz, runup_frequency_hz;
-  std::optional<double> relative_difference;
-  double tolerance = 0.0;  // [verify].tolerance
+  std::optional<double> relative_difference;  // of the onset [verify].onset compares
+  double tolerance = 0.0;                     // [verify].tolerance
+  std::vector<GrowthRateValue> growth_rates;
   CampbellDiagram campbell;
   RunupRecord runup;
   std::string json;  // `whirl verify --json`

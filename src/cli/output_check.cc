@@ -64,6 +64,7 @@ std::vector<std::string> output_files(const std::string& command) {
   } else if (command == "verify") {
     append(campbell_files());
     append(runup_files());
+    append({"growth_rates.csv", "growth_rates.dat"});
     add_plot(f, "verify");
   } else if (command == "cycles") {
     append({"cycles.csv", "hopf_branches.csv", "bifurcation_stable.dat", "bifurcation_unstable.dat",

@@ -9,7 +9,8 @@
 
 namespace whirl::cli {
 
-RunupExecution execute_runup(const CommandContext& context, const Model& model) {
+RunupExecution execute_runup(const CommandContext& context, const Model& model,
+                             const std::optional<RunupSpec>& runup) {
   RunupRequest request;
   if (context.has_out()) request.output_dir = context.out().string();
   install_stop_handlers();  // Ctrl-C ends the run cleanly; other commands just stop
@@ -23,7 +24,7 @@ RunupExecution execute_runup(const CommandContext& context, const Model& model) 
                                  p.time_s, p.duration_s, p.speed_hz, p.steps,
                                  wall > 0 ? p.steps / wall : 0.0, eta));
   };
-  RunupRecord::Data data = runup_of_model(model, request);
+  RunupRecord::Data data = runup_of_model(model, request, runup);
   context.end_progress();
   return {std::move(data.result), std::move(data.analysis)};
 }
