@@ -10,6 +10,9 @@
 namespace whirl {
 namespace {
 
+// Thrown before an integration once the stop flag is set; solve() turns it into a status.
+struct Interrupted {};
+
 // The unknowns' current values and what one flow evaluation gave there.
 struct Iterate {
   Eigen::VectorXd x0;
@@ -49,7 +52,33 @@ class Shooter {
     } catch (const FlowError& e) {
       orbit.message = fmt::format("the flow failed from the start: {}", e.what());
       return orbit;
+    } catch (const Interrupted&) {
+      return interrupted(orbit, it);
     }
+    try {
+      iterate(orbit, it);
+    } catch (const Interrupted&) {
+      return interrupted(orbit, it);
+    }
+    orbit.x0 = it.x0;
+    orbit.period = it.period;
+    orbit.parameter = it.parameter;
+    return orbit;
+  }
+
+ private:
+  PeriodicOrbit& interrupted(PeriodicOrbit& orbit, const Iterate& it) {
+    if (spec_.free_parameter) flow_.set_parameter(it.parameter);
+    orbit.status = ShootingStatus::kInterrupted;
+    orbit.message = fmt::format("interrupted after {} Newton iterations", orbit.iterations);
+    orbit.x0 = it.x0;
+    orbit.period = it.period;
+    orbit.parameter = it.parameter;
+    return orbit;
+  }
+
+  // Newton iterations from the evaluated start until converged, out of iterations or failed.
+  void iterate(PeriodicOrbit& orbit, Iterate& it) {
     for (orbit.iterations = 0;; ++orbit.iterations) {
       try {
         orbit.monodromy = monodromy(it);
@@ -84,16 +113,17 @@ class Shooter {
         break;
       }
     }
-    orbit.x0 = it.x0;
-    orbit.period = it.period;
-    orbit.parameter = it.parameter;
-    return orbit;
   }
 
- private:
+  // The flow from x0 over period, unless the stop flag is set.
+  void advance(const Eigen::VectorXd& x0, double period, Eigen::VectorXd& x_end, Eigen::VectorXd& rate_end) {
+    if (options_.stop && options_.stop->load()) throw Interrupted{};
+    flow_.advance(x0, period, x_end, rate_end);
+  }
+
   void evaluate(Iterate& it) {
     if (spec_.free_parameter) flow_.set_parameter(it.parameter);
-    flow_.advance(it.x0, it.period, it.x_end, it.rate_end);
+    advance(it.x0, it.period, it.x_end, it.rate_end);
     it.residual = (it.x_end - it.x0).cwiseQuotient(scale_);
   }
 
@@ -106,11 +136,11 @@ class Shooter {
       const double h = options_.difference_step * scale_(j);
       try {
         x(j) = it.x0(j) + h;
-        flow_.advance(x, it.period, x_end, rate);
+        advance(x, it.period, x_end, rate);
         m.col(j) = (x_end - it.x_end) / h;
       } catch (const FlowError&) {
         x(j) = it.x0(j) - h;
-        flow_.advance(x, it.period, x_end, rate);
+        advance(x, it.period, x_end, rate);
         m.col(j) = (it.x_end - x_end) / h;
       }
       x(j) = it.x0(j);
@@ -139,7 +169,12 @@ class Shooter {
     const double h = options_.difference_step * parameter_unit(it);
     Eigen::VectorXd x_end, rate;
     flow_.set_parameter(it.parameter + h);
-    flow_.advance(it.x0, it.period, x_end, rate);
+    try {
+      advance(it.x0, it.period, x_end, rate);
+    } catch (...) {
+      flow_.set_parameter(it.parameter);
+      throw;
+    }
     flow_.set_parameter(it.parameter);
     return (x_end - it.x_end) / h;
   }
@@ -185,6 +220,7 @@ const char* to_string(ShootingStatus s) {
     case ShootingStatus::kNotConverged: return "not_converged";
     case ShootingStatus::kFailed: return "failed";
     case ShootingStatus::kEquilibrium: return "equilibrium";
+    case ShootingStatus::kInterrupted: return "interrupted";
   }
   return "?";
 }

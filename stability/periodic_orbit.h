@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <complex>
 #include <stdexcept>
 #include <string>
@@ -55,12 +56,16 @@ struct ShootingOptions {
   // A converged point where the flow moves less than this (max |dx/dt| T / scale) in a
   // period is an equilibrium.
   double equilibrium_motion = 1e-4;
+  // Checked before each integration of the flow: when set, the shooting returns
+  // kInterrupted with its last iterate.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // kEquilibrium: Newton closed x(T) = x(0) at a rest point of the flow (it does so for any
-// T there), not on a cycle.
-enum class ShootingStatus { kConverged, kNotConverged, kFailed, kEquilibrium };
-const char* to_string(ShootingStatus s);  // "converged" | "not_converged" | "failed" | "equilibrium"
+// T there), not on a cycle. kInterrupted: the stop flag was set.
+enum class ShootingStatus { kConverged, kNotConverged, kFailed, kEquilibrium, kInterrupted };
+// "converged" | "not_converged" | "failed" | "equilibrium" | "interrupted"
+const char* to_string(ShootingStatus s);
 
 struct PeriodicOrbit {
   ShootingStatus status = ShootingStatus::kFailed;

@@ -150,6 +150,9 @@ HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const Cy
           continue;
         }
         failure = c.message;
+      } else if (orbit.status == ShootingStatus::kInterrupted) {
+        h.message = "the branch was interrupted";
+        break;
       } else {
         failure = orbit.message;
       }

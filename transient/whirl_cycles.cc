@@ -122,6 +122,10 @@ WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const Cyc
   ModelState rest = model.rest_state();
   rest.shaft_speed = c.speed_hz * 2.0 * std::numbers::pi;
   const std::vector<ModelState> settled = flow.trajectory(flow.reduce(rest), settle, 1, true);
+  if (options.shooting.stop && options.shooting.stop->load()) {
+    c.message = "interrupted after the settle";
+    return c;  // status failed
+  }
   const int samples = static_cast<int>(options.window_revolutions * options.samples_per_revolution);
   const std::vector<ModelState> tail = flow.trajectory(flow.reduce(settled.back()), window, samples, true);
   const SectionReturns r = section_returns(flow, model, tail, window / samples);
@@ -137,8 +141,8 @@ WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const Cyc
   const int phase = flow.velocity_component(r.dof);
   const PeriodicOrbit orbit = shoot_periodic_orbit(flow, x0, period, phase_condition(phase), options.shooting);
   if (orbit.status == ShootingStatus::kConverged) return cycle_from_orbit(flow, orbit, phase, options);
-  if (orbit.status == ShootingStatus::kEquilibrium) {
-    c.status = CycleStatus::kNone;
+  if (orbit.status == ShootingStatus::kEquilibrium || orbit.status == ShootingStatus::kInterrupted) {
+    c.status = orbit.status == ShootingStatus::kEquilibrium ? CycleStatus::kNone : CycleStatus::kFailed;
     c.message = "the shooting from the settle " + orbit.message;
     return c;
   }
@@ -191,10 +195,11 @@ WhirlCycle find_cycle(RotorCycleFlow& flow, const std::optional<WhirlCycle>& sta
                                                        phase_condition(start->phase_component), options.shooting);
       if (orbit.status == ShootingStatus::kConverged) c = cycle_from_orbit(flow, orbit, start->phase_component, options);
       else c.message = fmt::format("from the cycle at {:.6g} Hz: {}", start->speed_hz, orbit.message);
+      if (orbit.status == ShootingStatus::kInterrupted) c.status = CycleStatus::kFailed;
     } catch (const FlowError& e) {
       c.message = fmt::format("from the cycle at {:.6g} Hz: {}", start->speed_hz, e.what());
     }
-    if (c.status == CycleStatus::kConverged || !settle) return c;
+    if (c.status != CycleStatus::kNone || !settle) return c;
   }
   if (!settle) {
     c.message = "no cycle to start from";
@@ -235,6 +240,7 @@ void sweep_speeds(const Model& model, const CampbellResult& campbell, const Cycl
     flow.set_parameter(speeds[k]);
     const bool equilibrium_stable = campbell.status[k].ok && campbell.modal[k].stable();
     WhirlCycle c = find_cycle(flow, previous, !equilibrium_stable, options);
+    if (stop_requested(options) && c.status != CycleStatus::kConverged) return void(r.interrupted = true);
     if (c.status == CycleStatus::kNone && equilibrium_stable && !previous)
       c.message = "the equilibrium is stable and no cycle continues from a lower speed";
     previous = c.status == CycleStatus::kConverged ? std::optional<WhirlCycle>(c) : std::nullopt;
@@ -258,10 +264,12 @@ CyclesResult analyse_cycles(const Model& model, const CampbellOptions& campbell_
     throw std::invalid_argument("cycles: the model must have no unbalance (autonomous_model)");
   CyclesResult r;
   r.campbell = equilibrium_campbell(model, campbell_options);
+  CycleOptions stoppable = options;  // a stop also ends a shooting between its integrations
+  if (!stoppable.shooting.stop) stoppable.shooting.stop = options.stop;
   for (const Crossing& c : r.campbell.crossings) {
     if (c.to != CrossingDirection::kToUnstable || stop_requested(options)) continue;
     try {
-      r.hopf.push_back(follow_hopf_branch(model, c, options));
+      r.hopf.push_back(follow_hopf_branch(model, c, stoppable));
     } catch (const std::exception& e) {  // the onset's equilibrium or modes, or a film
       HopfPoint h;
       h.speed_hz = c.speed_hz;
@@ -271,7 +279,8 @@ CyclesResult analyse_cycles(const Model& model, const CampbellOptions& campbell_
       r.hopf.push_back(std::move(h));
     }
   }
-  sweep_speeds(model, r.campbell, options, r);
+  sweep_speeds(model, r.campbell, stoppable, r);
+  r.interrupted = r.interrupted || stop_requested(options);
   return r;
 }
 

@@ -85,6 +85,8 @@ struct CycleOptions {
   int branch_points = 14;
   double branch_max_eps = 0.97;
   std::function<void(const CycleProgress&)> progress;
+  // Checked between speeds, branch orbits and (by analyse_cycles, through shooting.stop)
+  // the shooting's integrations: the cycles converged so far are kept.
   const std::atomic<bool>* stop = nullptr;
   static ShootingOptions default_shooting();
 };

@@ -24,7 +24,7 @@ int exit_code(const CyclesResult& r) {
 }
 
 int run_cycles_command(const CyclesCommandOptions& o) {
-  install_stop_handlers();  // Ctrl-C ends the sweep after the current speed, results kept
+  install_stop_handlers();  // Ctrl-C ends the sweep within the current shooting, results kept
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
   CampbellOptions campbell;

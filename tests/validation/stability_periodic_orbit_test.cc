@@ -7,6 +7,7 @@
 // mu = 0 is supercritical; with a = +1 it is subcritical, its branch folding at mu = -a^2/4.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -93,6 +94,36 @@ TEST(PeriodicOrbit, TellsTheEquilibriumFromACycle) {
   HopfNormalForm flow(-0.1, -1.0);  // below a supercritical Hopf point: no cycle, only the origin
   const PeriodicOrbit orbit = shoot_periodic_orbit(flow, Eigen::Vector2d(0.1, 0.0), 1.0, {{{1, 0.0}}, false});
   EXPECT_EQ(orbit.status, ShootingStatus::kEquilibrium) << orbit.message;
+}
+
+// The normal form that sets a stop flag during its k-th integration (as Ctrl-C would).
+class StoppedNormalForm : public HopfNormalForm {
+ public:
+  StoppedNormalForm(int stop_at, std::atomic<bool>& stop) : HopfNormalForm(0.1, -1.0), stop_at_(stop_at), stop_(stop) {}
+  void advance(const Eigen::VectorXd& x0, double period, Eigen::VectorXd& x_end, Eigen::VectorXd& rate_end) override {
+    if (++integrations == stop_at_) stop_ = true;
+    HopfNormalForm::advance(x0, period, x_end, rate_end);
+  }
+  int integrations = 0;
+
+ private:
+  int stop_at_;
+  std::atomic<bool>& stop_;
+};
+
+// A stop inside a shooting ends it before the next integration: in the monodromy's
+// differences (2nd), and at the start of a Newton step (4th: start, 2 differences, step).
+TEST(PeriodicOrbit, AStopEndsTheShootingBeforeTheNextIntegration) {
+  for (int stop_at : {2, 4}) {
+    std::atomic<bool> stop = false;
+    StoppedNormalForm flow(stop_at, stop);
+    ShootingOptions options;
+    options.stop = &stop;
+    const PeriodicOrbit orbit = shoot_periodic_orbit(flow, Eigen::Vector2d(0.5, 0.0), 1.05, {{{1, 0.0}}, false}, options);
+    EXPECT_EQ(orbit.status, ShootingStatus::kInterrupted) << orbit.message;
+    EXPECT_EQ(flow.integrations, stop_at);
+    EXPECT_EQ(orbit.x0.size(), 2);  // the last iterate is kept
+  }
 }
 
 TEST(PeriodicOrbit, RefusesAMissingPhaseCondition) {
