@@ -9,17 +9,16 @@
 
 #include "stability/linearize.h"
 #include "stability/operating_point.h"
+#include "stability/poincare_returns.h"
 
 namespace whirl {
 namespace {
 
-// The Poincaré section of a settled trajectory: downward zero crossings of the velocity of
-// the massed DOF whose position swings most (maxima of that position).
-struct SectionReturns {
+// The Poincaré section of a settled trajectory: maxima of the position of the massed DOF
+// whose position swings most.
+struct SectionReturns : PoincareReturns {
   int dof = -1;
-  std::vector<double> times, positions;  // at each return
-  double range = 0.0;                    // max - min of the DOF's position over the window, m
-  int sample = -1;                       // the sample just before the last return
+  double range = 0.0;  // max - min of the DOF's position over the window, m
 };
 
 SectionReturns section_returns(const RotorCycleFlow& flow, const Model& model, const std::vector<ModelState>& states,
@@ -27,18 +26,13 @@ SectionReturns section_returns(const RotorCycleFlow& flow, const Model& model, c
   SectionReturns best;
   for (int dof = 0; dof < model.num_positions; ++dof) {
     if (flow.velocity_component(dof) < 0 || flow.position_component(dof) < 0) continue;
-    double lo = INFINITY, hi = -INFINITY;
-    for (const ModelState& s : states) lo = std::min(lo, s.q(dof)), hi = std::max(hi, s.q(dof));
-    if (hi - lo <= best.range) continue;
-    best = SectionReturns{dof, {}, {}, hi - lo, -1};
-    for (std::size_t i = 0; i + 1 < states.size(); ++i) {
-      const double v0 = states[i].v(dof), v1 = states[i + 1].v(dof);
-      if (!(v0 > 0.0 && v1 <= 0.0)) continue;
-      const double a = v0 / (v0 - v1);
-      best.times.push_back((i + a) * dt);
-      best.positions.push_back((1 - a) * states[i].q(dof) + a * states[i + 1].q(dof));
-      best.sample = static_cast<int>(i);
-    }
+    std::vector<double> q, v;
+    for (const ModelState& s : states) q.push_back(s.q(dof)), v.push_back(s.v(dof));
+    const auto [lo, hi] = std::minmax_element(q.begin(), q.end());
+    if (q.empty() || *hi - *lo <= best.range) continue;
+    best.PoincareReturns::operator=(poincare_returns(q, v, dt));
+    best.dof = dof;
+    best.range = *hi - *lo;
   }
   return best;
 }
@@ -113,6 +107,22 @@ namespace {
 
 ShootingSpec phase_condition(int velocity_component) { return {{{velocity_component, 0.0}}, false}; }
 
+// The quasi-periodic test on the settle's tail; when it holds too few returns (a whirl
+// much slower than the shaft), on a longer continuation from its end over that many periods.
+ReturnsVerdict tail_verdict(RotorCycleFlow& flow, const Model& model, const ModelState& tail_end,
+                            const SectionReturns& tail, double period, const CycleOptions& options) {
+  const QuasiPeriodicCriteria& criteria = options.quasi_periodic;
+  if (static_cast<int>(tail.positions.size()) >= criteria.min_returns)
+    return classify_returns(tail.positions, tail.range, criteria);
+  constexpr double kMargin = 1.5;  // on the period estimated from the tail's few returns
+  constexpr int kSamplesPerWhirl = 50;
+  const int periods = static_cast<int>(std::ceil(kMargin * (criteria.min_returns + 1)));
+  const std::vector<ModelState> longer = flow.trajectory(flow.reduce(tail_end), periods * period,
+                                                         periods * kSamplesPerWhirl, true);
+  const SectionReturns r = section_returns(flow, model, longer, period / kSamplesPerWhirl);
+  return classify_returns(r.positions, r.range, criteria);
+}
+
 // The cycle from a settle from rest: period and start point from the settle's tail.
 WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const CycleOptions& options) {
   WhirlCycle c;
@@ -137,7 +147,7 @@ WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const Cyc
   }
   const std::size_t n = r.times.size();
   const double period = (r.times[n - 1] - r.times[n - 3]) / 2.0;
-  Eigen::VectorXd x0 = flow.reduce(tail[r.sample]);
+  Eigen::VectorXd x0 = flow.reduce(tail[r.last_sample]);
   const int phase = flow.velocity_component(r.dof);
   const PeriodicOrbit orbit = shoot_periodic_orbit(flow, x0, period, phase_condition(phase), options.shooting);
   if (orbit.status == ShootingStatus::kConverged) return cycle_from_orbit(flow, orbit, phase, options);
@@ -146,12 +156,10 @@ WhirlCycle cycle_from_settle(RotorCycleFlow& flow, const Model& model, const Cyc
     c.message = "the shooting from the settle " + orbit.message;
     return c;
   }
-  const auto [lo, hi] = std::minmax_element(r.positions.begin() + n / 2, r.positions.end());
-  const double spread = (*hi - *lo) / r.range;
-  c.status = spread > options.quasi_periodic_spread ? CycleStatus::kQuasiPeriodic : CycleStatus::kFailed;
-  c.message = fmt::format("{}; the settle's last {} Poincaré returns spread over {:.3g} of its amplitude{}",
-                          orbit.message, n - n / 2, spread,
-                          c.status == CycleStatus::kQuasiPeriodic ? " (no return to a fixed point: quasi-periodic)" : "");
+  const ReturnsVerdict verdict = tail_verdict(flow, model, tail.back(), r, period, options);
+  c.status = verdict.quasi_periodic ? CycleStatus::kQuasiPeriodic : CycleStatus::kFailed;
+  c.message = fmt::format("{}; after the settle: {}{}", orbit.message, verdict.evidence,
+                          verdict.quasi_periodic ? " (no return to a fixed point: quasi-periodic)" : "");
   return c;
 }
 

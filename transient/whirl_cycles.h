@@ -19,6 +19,7 @@
 #include "model/model.h"
 #include "stability/campbell.h"
 #include "stability/periodic_orbit.h"
+#include "stability/poincare_returns.h"
 #include "transient/rotor_cycle_flow.h"
 
 namespace whirl {
@@ -75,9 +76,9 @@ struct CycleOptions {
   // A cycle whose position range is below this fraction of the clearance is the
   // equilibrium (status none).
   double min_amplitude = 1e-3;
-  // Spread of the Poincaré returns over the settle's tail, as a fraction of the amplitude,
-  // above which a motion the shooting cannot close is reported quasi-periodic.
-  double quasi_periodic_spread = 0.02;
+  // When the shooting cannot close the settled motion: the test of its Poincaré returns over
+  // the settle's tail (window_revolutions) that reports it quasi-periodic.
+  QuasiPeriodicCriteria quasi_periodic;
   // Hopf branches: the amplitudes (fractions of the clearance) of the first orbits and the
   // growth factor of the steps, up to branch_points orbits or max eps above branch_max_eps.
   double branch_first_amplitude = 0.03;
