@@ -123,8 +123,8 @@ void RotorCycleFlow::integrate(const Eigen::VectorXd& x0, const std::vector<doub
                       : ida.failure() ? IdaSession::flag_name(ida.failure()->flag) : std::string("unknown");
     for (const std::string* more : {&e.ida_message, &e.fatal, &e.recoverable})
       if (!more->empty()) why += "; " + *more;
-    rebuild(coarse);  // a failed integration leaves no history to extrapolate from
-    last_time_ = 0.0;
+    // The problem and its history stay: a retry (a backward difference, a shorter step)
+    // starts at t0 again, from the massless balance's solutions before it.
     return FlowError(fmt::format("{} at {:.6g} Hz, t = {:.6g} s: {}", where, speed_hz_, ida.time() - t0, why));
   };
   const double first = outputs.front() > 0.0 ? outputs.front() : setup.sample_spacing;

@@ -16,6 +16,21 @@ const std::string kShortFilms =
     " --set bearings.0.film.model=short --set bearings.0.film.cavitation=gumbel"
     " --set bearings.1.film.model=short --set bearings.1.film.cavitation=gumbel";
 
+// At 310 Hz (eps 0.98) a forward difference of the monodromy fails in the massless balance;
+// the backward one, restarted with the balance's history, closes the cycle (it failed when a
+// failed integration discarded that history). Above the 300 Hz cycle, still stable.
+TEST(CliCycles, ConvergesWhereAMonodromyDifferenceFails) {
+  const CliRun run = run_whirl("cycles " + source_case("laval_circular.toml") + kShortFilms + " --speeds 300,310 --json --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const auto j = nlohmann::json::parse(run.out);
+  ASSERT_EQ(j["cycles"].size(), 2u);
+  const auto& c = j["cycles"][1];
+  ASSERT_EQ(c["status"], "converged") << c.dump();
+  EXPECT_GT(c["max_eps"]["left"].get<double>(), j["cycles"][0]["max_eps"]["left"].get<double>());
+  EXPECT_LT(c["max_eps"]["left"].get<double>(), 0.99);
+  EXPECT_TRUE(c["stable"].get<bool>());
+}
+
 TEST(CliCycles, JsonKeysAndArtifacts) {
   const auto out = std::filesystem::temp_directory_path() / ("whirl_cycles_" + std::to_string(::getpid()));
   const CliRun run = run_whirl("cycles " + source_case("laval_circular.toml") + kShortFilms +
