@@ -29,15 +29,14 @@ ModeCurve mode_curve(const TrackedMode& m) {
   return curve;
 }
 
-// Refuses what run_campbell cannot sweep: an empty list, speeds <= 0, not increasing.
+}  // namespace
+
 void check_request_speeds(const std::vector<double>& speeds) {
   for (std::size_t i = 0; i < speeds.size(); ++i)
     if (!(std::isfinite(speeds[i]) && speeds[i] > 0) || (i > 0 && !(speeds[i] > speeds[i - 1])))
       throw InputError(fmt::format("speeds_hz = [{}]; expected finite speeds > 0 Hz, increasing",
                                    fmt::join(speeds, ", ")));
 }
-
-}  // namespace
 
 nlohmann::json campbell_json(const CampbellResult& result) {
   nlohmann::json modes = nlohmann::json::array();

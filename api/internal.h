@@ -21,6 +21,7 @@
 #include "transient/onset_detection.h"
 #include "transient/runup.h"
 #include "transient/verify_onsets.h"
+#include "transient/whirl_cycles.h"
 
 namespace whirl {
 
@@ -62,6 +63,17 @@ struct BearingSweep::Data {
   std::vector<BearingPointValue> points;
 };
 
+struct CycleAnalysis::Data {
+  std::string case_name;
+  CyclesResult result;
+  std::vector<CycleValue> cycles;
+  std::vector<HopfValue> hopf;
+  std::vector<std::optional<bool>> equilibrium_stable;
+};
+
+// Refuses what run_campbell cannot sweep: speeds <= 0 or not finite, not increasing.
+void check_request_speeds(const std::vector<double>& speeds);
+
 // The Campbell sweep of a model (request speeds, else the case's), linearized as the case says.
 // These two let the core's exceptions through (the public functions translate them).
 CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& request);
@@ -69,6 +81,8 @@ CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& req
 RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request);
 
 nlohmann::json campbell_json(const CampbellResult& result);
+// The keys of README "whirl cycles" but "case".
+nlohmann::json cycles_json(const CyclesResult& result);
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
 // One screen design: the case file read with the overrides, its Campbell sweep on one thread
 // and its margins (design_margins); its own failure is in the result (kFailed, kInvalid).

@@ -1,6 +1,7 @@
-// The Python module `whirl`: load_case, campbell, bearing, modes, runup and verify on the C++
-// API, the GIL released while they compute; errors as whirl.InputError (a ValueError) and
-// whirl.NumericalError (a RuntimeError); Ctrl-C ends a run-up with what it computed.
+// The Python module `whirl`: load_case, campbell, bearing, modes, runup, verify, screen and
+// cycles on the C++ API, the GIL released while they compute; errors as whirl.InputError (a
+// ValueError) and whirl.NumericalError (a RuntimeError); Ctrl-C ends a run-up or a cycles
+// sweep with what it computed.
 #include <whirl/whirl.h>
 
 #include <pybind11/stl.h>
@@ -15,21 +16,19 @@ namespace py = pybind11;
 namespace whirl::python {
 namespace {
 
-// A run-up's stop flag set by Ctrl-C: the progress callback takes the GIL and runs Python's
-// signal handlers; a KeyboardInterrupt (or any error they raise) stops the run, and after it
-// interrupted() raises KeyboardInterrupt carrying the partial run in .result.
+// A long call's stop flag set by Ctrl-C: the progress callback takes the GIL and runs
+// Python's signal handlers; a KeyboardInterrupt (or any error they raise) stops the run, and
+// after it interrupted() raises KeyboardInterrupt carrying the partial result in .result.
 class SignalStop {
  public:
   void attach(RunupRequest& request) {
     request.stop = &stop_;
     request.progress_interval_s = 2e-3;  // simulated s: a Ctrl-C ends the run within ms
-    request.progress = [this](const RunupProgressInfo&) {
-      const py::gil_scoped_acquire gil;
-      if (PyErr_CheckSignals() != 0) {
-        PyErr_Clear();
-        stop_.store(true);
-      }
-    };
+    request.progress = [this](const RunupProgressInfo&) { check_signals(); };
+  }
+  void attach(CyclesRequest& request) {  // checked before each cycle and branch orbit
+    request.stop = &stop_;
+    request.progress = [this](const CyclesProgressInfo&) { check_signals(); };
   }
   bool interrupted() const { return stop_.load(); }
   [[noreturn]] static void raise(const std::string& what, py::object partial) {
@@ -40,6 +39,13 @@ class SignalStop {
   }
 
  private:
+  void check_signals() {
+    const py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      PyErr_Clear();
+      stop_.store(true);
+    }
+  }
   std::atomic<bool> stop_{false};
 };
 
@@ -77,6 +83,21 @@ Verification run_verify(const Case& c, const py::handle& speeds, int threads) {
   }
   if (stop.interrupted()) SignalStop::raise("verify interrupted in the run-up; the partial result is in .result", py::cast(*v));
   return *v;
+}
+
+CycleAnalysis run_cycles(const Case& c, const py::handle& speeds, int threads) {
+  SignalStop stop;
+  CyclesRequest request;
+  request.speeds_hz = speed_list(speeds);
+  request.threads = threads;
+  stop.attach(request);
+  std::optional<CycleAnalysis> analysis;
+  {
+    const py::gil_scoped_release release;
+    analysis.emplace(cycles(c, request));
+  }
+  if (stop.interrupted()) SignalStop::raise("cycles interrupted; the partial result is in .result", py::cast(*analysis));
+  return *analysis;
 }
 
 }  // namespace
@@ -153,4 +174,11 @@ PYBIND11_MODULE(whirl, m) {
   m.def("verify", &run_verify, py::arg("case"), py::arg("speeds_hz") = py::none(), py::arg("threads") = 1,
         "Campbell sweep and run-up of the case, their onsets compared within [verify].tolerance.\n"
         "Ctrl-C during the run-up raises KeyboardInterrupt with the partial result in .result.");
+  m.def("cycles", &run_cycles, py::arg("case"), py::arg("speeds_hz"), py::arg("threads") = 1,
+        "Whirl limit cycles of the case without unbalance (gravity and static loads kept) at\n"
+        "speeds_hz (increasing, > 0), found by shooting from the previous speed's cycle or a settle\n"
+        "from rest, with their Floquet multipliers; and the Hopf branch from each linear onset\n"
+        "(its type and fold). threads: of the equilibrium's Campbell sweep. .cycles per speed,\n"
+        ".hopf per onset, .equilibrium_stable per speed. Ctrl-C stops after the current orbit and\n"
+        "raises KeyboardInterrupt whose .result holds what was computed.");
 }

@@ -2,6 +2,7 @@
 // CLI's JSON document.
 #include <whirl/whirl.h>
 
+#include <pybind11/complex.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -141,12 +142,53 @@ void bind_runup_and_verify(py::module_& m) {
       .def("to_json", &ScreenReport::to_json, "designs with the CLI's design keys, and the ranking.");
 }
 
+py::array_t<std::complex<double>> complex_array(const std::vector<std::complex<double>>& v) {
+  return py::array_t<std::complex<double>>(v.size(), v.data());
+}
+
+void bind_cycles(py::module_& m) {
+  py::class_<CycleValue>(m, "Cycle", "A whirl limit cycle at one speed; its numbers are None unless converged.")
+      .def_readonly("speed_hz", &CycleValue::speed_hz, "Shaft speed, Hz.")
+      .def_readonly("status", &CycleValue::status, "'converged', 'none' (the equilibrium), 'failed' or 'quasi-periodic'.")
+      .def_readonly("message", &CycleValue::message, "Why not converged ('' converged).")
+      .def_readonly("period_s", &CycleValue::period_s, "The cycle's period, s, or None.")
+      .def_readonly("whirl_frequency_hz", &CycleValue::whirl_frequency_hz, "1 / period, Hz, or None.")
+      .def_readonly("max_eps", &CycleValue::max_eps, "{film: largest eccentricity ratio over the cycle}.")
+      .def_property_readonly("floquet_multipliers", [](const CycleValue& c) { return complex_array(c.floquet_multipliers); },
+                             "The non-trivial Floquet multipliers (complex128), largest |mu| first.")
+      .def_property_readonly("floquet_exponents_per_s", [](const CycleValue& c) { return array(c.floquet_exponents_per_s); },
+                             "ln|mu| / period of each, 1/s (float64).")
+      .def_readonly("trivial_multiplier", &CycleValue::trivial_multiplier, "The multiplier ~1 along the orbit, or None.")
+      .def_readonly("trivial_multiplier_distance", &CycleValue::trivial_multiplier_distance,
+                    "Its distance from 1 (a check of the shooting), or None.")
+      .def_readonly("stable", &CycleValue::stable, "Every non-trivial |mu| < 1, or None.")
+      .def_readonly("newton_iterations", &CycleValue::newton_iterations, "Of the shooting, or None.");
+  py::class_<HopfValue>(m, "Hopf", "The Hopf point at a linear onset and the cycle branch from it.")
+      .def_readonly("speed_hz", &HopfValue::speed_hz, "The linear onset (Campbell crossing), Hz.")
+      .def_readonly("frequency_hz", &HopfValue::frequency_hz, "The critical mode's frequency there, Hz.")
+      .def_readonly("type", &HopfValue::type, "'subcritical', 'supercritical' or 'undetermined'.")
+      .def_readonly("fold_speed_hz", &HopfValue::fold_speed_hz, "A subcritical branch's turning point, Hz, or None.")
+      .def_readonly("branch_speed_hz", &HopfValue::branch_speed_hz,
+                    "Where the branch starts, extrapolated from its smallest orbits, Hz, or None.")
+      .def_readonly("branch", &HopfValue::branch, "The branch's cycles by increasing amplitude.")
+      .def_readonly("message", &HopfValue::message, "Why the branch ended.");
+  py::class_<CycleAnalysis>(m, "Cycles", "Whirl limit cycles without unbalance and the Hopf branches (whirl.cycles).")
+      .def_property_readonly("cycles", &CycleAnalysis::cycles, "One Cycle per requested speed.")
+      .def_property_readonly("hopf", &CycleAnalysis::hopf, "One Hopf per linear onset in the range.")
+      .def_property_readonly("equilibrium_stable", &CycleAnalysis::equilibrium_stable,
+                             "Per requested speed: the equilibrium is stable (None where its analysis failed).")
+      .def_property_readonly("interrupted", &CycleAnalysis::interrupted, "Ended early by a stop (Ctrl-C).")
+      .def_property_readonly("ok", &CycleAnalysis::ok, "No cycle failed, the linear sweep solved every speed.")
+      .def("to_json", &CycleAnalysis::to_json, py::arg("indent") = 2, "The JSON of `whirl cycles --json`.");
+}
+
 }  // namespace
 
 void bind_results(py::module_& m) {
   bind_case_and_campbell(m);
   bind_bearing_and_modes(m);
   bind_runup_and_verify(m);
+  bind_cycles(m);
 }
 
 }  // namespace whirl::python

@@ -1,5 +1,5 @@
 // whirl's C++ API: read a case, then run its analyses (campbell, bearing, modes, runup,
-// verify, screen); every result gives the JSON of the
+// verify, screen, cycles); every result gives the JSON of the
 // matching CLI command (to_json). Errors: InputError and NumericalError (whirl/errors.h).
 #pragma once
 
@@ -8,6 +8,7 @@
 #include "whirl/bearing.h"
 #include "whirl/campbell.h"
 #include "whirl/case.h"
+#include "whirl/cycles.h"
 #include "whirl/errors.h"
 #include "whirl/modes.h"
 #include "whirl/runup.h"

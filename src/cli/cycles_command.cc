@@ -1,11 +1,13 @@
 // whirl cycles CASE --speeds A:B:N: whirl limit cycles of the case without unbalance at
-// constant speeds, their Floquet multipliers, and the Hopf type and fold at each linear onset.
+// constant speeds, their Floquet multipliers, and the Hopf type and fold at each linear onset:
+// cycles() of the API, its artifacts and messages.
 #include <fmt/format.h>
 
 #include "command_context.h"
 #include "commands.h"
 #include "cycles_output.h"
 #include "list_option.h"
+#include "api/internal.h"
 #include "stop_signal.h"
 
 namespace whirl::cli {
@@ -16,42 +18,35 @@ struct CyclesCommandOptions {
   std::string speeds;
 };
 
-int exit_code(const CyclesResult& r) {
-  if (r.interrupted) return kInterrupted;
-  for (const WhirlCycle& c : r.cycles)
-    if (c.status == CycleStatus::kFailed) return kNumericalFailure;
-  return r.campbell.ok() ? kSuccess : kNumericalFailure;
+int exit_code(const CycleAnalysis& a) {
+  if (a.interrupted()) return kInterrupted;
+  return a.ok() ? kSuccess : kNumericalFailure;
+}
+
+std::string progress_line(const CyclesProgressInfo& p) {
+  if (p.stage == "linear") return fmt::format("cycles: linear analysis {}/{} speeds", p.done, p.total);
+  if (p.stage == "branch") return fmt::format("cycles: Hopf branch near {:.5g} Hz, orbit {}/{}", p.speed_hz, p.done + 1, p.total);
+  return fmt::format("cycles: {:.5g} Hz ({}/{})", p.speed_hz, p.done + 1, p.total);
 }
 
 int run_cycles_command(const CyclesCommandOptions& o) {
   install_stop_handlers();  // Ctrl-C ends the sweep after the current speed, results kept
   const CommandContext context(o.common);
-  const CaseSpec spec = context.read_case();
-  CampbellOptions campbell;
-  campbell.speeds_hz = parse_speed_list("--speeds", o.speeds);  // refused before the model is built
-  campbell.modal.modes = spec.campbell.modes;
-  campbell.threads = o.common.threads;
-  campbell.progress = [&context](int done, int total) {
-    context.progress(fmt::format("cycles: linear analysis {}/{} speeds", done, total));
-  };
-  const Model model = autonomous_model(spec);
-  CycleOptions options;
-  options.stop = &stop_requested();
-  options.progress = [&context](const CycleProgress& p) {
-    context.progress(p.stage == "branch"
-                         ? fmt::format("cycles: Hopf branch near {:.5g} Hz, orbit {}/{}", p.speed_hz, p.done + 1, p.total)
-                         : fmt::format("cycles: {:.5g} Hz ({}/{})", p.speed_hz, p.done + 1, p.total));
-  };
-  const CyclesResult result = analyse_cycles(model, campbell, options);
+  const Case c = case_of(context.read_case());
+  CyclesRequest request;
+  request.speeds_hz = parse_speed_list("--speeds", o.speeds);  // refused before the model is built
+  request.threads = o.common.threads;
+  request.stop = &stop_requested();
+  request.progress = [&context](const CyclesProgressInfo& p) { context.progress(progress_line(p)); };
+  const CycleAnalysis analysis = cycles(c, request);
   context.end_progress();
-  nlohmann::json summary = cycles_json(result);
-  summary["case"] = spec.name;
-  if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", spec.name, describe_cycles(result));
-  if (context.has_out()) write_cycles_artifacts(context, result, spec.name);
-  context.finish("cycles", summary);
-  for (const WhirlCycle& c : result.cycles)
-    if (c.status == CycleStatus::kFailed) context.say(fmt::format("whirl: cycle at {:.6g} Hz failed: {}", c.speed_hz, c.message));
-  return exit_code(result);
+  const CyclesResult& result = analysis.data().result;
+  if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", c.name(), describe_cycles(result));
+  if (context.has_out()) write_cycles_artifacts(context, result, c.name());
+  context.finish("cycles", nlohmann::json::parse(analysis.to_json()));
+  for (const CycleValue& v : analysis.cycles())
+    if (v.status == "failed") context.say(fmt::format("whirl: cycle at {:.6g} Hz failed: {}", v.speed_hz, v.message));
+  return exit_code(analysis);
 }
 
 }  // namespace

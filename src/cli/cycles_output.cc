@@ -5,42 +5,11 @@
 
 #include <cmath>
 #include <fstream>
-#include <numbers>
 
 #include "plot.h"
 
 namespace whirl::cli {
 namespace {
-
-// A finite number, or null (never NaN or inf in JSON).
-nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
-nlohmann::json multiplier_json(std::complex<double> mu) {
-  return {{"abs", number(std::abs(mu))}, {"arg_deg", number(std::arg(mu) * 180.0 / std::numbers::pi)}};
-}
-
-nlohmann::json cycle_json(const WhirlCycle& c) {
-  nlohmann::json j{{"speed_hz", c.speed_hz}, {"status", to_string(c.status)}};
-  if (!c.message.empty()) j["message"] = c.message;
-  if (c.status != CycleStatus::kConverged) {
-    for (const char* key : {"period_s", "whirl_frequency_hz", "stable"}) j[key] = nullptr;
-    j["max_eps"] = nlohmann::json::object();
-    j["floquet_multipliers"] = j["floquet_exponents_per_s"] = nlohmann::json::array();
-    return j;
-  }
-  j["period_s"] = number(c.period_s);
-  j["whirl_frequency_hz"] = number(c.whirl_frequency_hz);
-  j["max_eps"] = nlohmann::json::object();
-  for (const FilmEccentricity& e : c.max_eps) j["max_eps"][e.film] = number(e.value);
-  j["floquet_multipliers"] = j["floquet_exponents_per_s"] = nlohmann::json::array();
-  for (const auto& mu : c.floquet.nontrivial) j["floquet_multipliers"].push_back(multiplier_json(mu));
-  for (double e : c.floquet.exponents) j["floquet_exponents_per_s"].push_back(number(e));
-  j["trivial_multiplier"] = multiplier_json(c.floquet.trivial);
-  j["trivial_multiplier_distance"] = number(c.floquet.trivial_distance);
-  j["stable"] = c.stable;
-  j["newton_iterations"] = c.newton_iterations;
-  return j;
-}
 
 double largest_eps(const WhirlCycle& c) {
   double e = 0.0;
@@ -113,30 +82,6 @@ void write_csv(const std::filesystem::path& dir, const CyclesResult& r, const st
 }
 
 }  // namespace
-
-nlohmann::json cycles_json(const CyclesResult& r) {
-  nlohmann::json j;
-  j["unbalance"] = "off: the autonomous system (gravity and static loads kept)";
-  j["cycles"] = nlohmann::json::array();
-  for (const WhirlCycle& c : r.cycles) j["cycles"].push_back(cycle_json(c));
-  j["hopf"] = nlohmann::json::array();
-  for (const HopfPoint& h : r.hopf) {
-    nlohmann::json hj{{"speed_hz", h.speed_hz}, {"frequency_hz", h.frequency_hz}, {"type", h.type}};
-    hj["fold_speed_hz"] = h.fold_speed_hz ? number(*h.fold_speed_hz) : nlohmann::json(nullptr);
-    hj["branch_speed_hz"] = h.branch_speed_hz ? number(*h.branch_speed_hz) : nlohmann::json(nullptr);
-    if (!h.message.empty()) hj["message"] = h.message;
-    hj["branch"] = nlohmann::json::array();
-    for (const WhirlCycle& c : h.branch) hj["branch"].push_back(cycle_json(c));
-    j["hopf"].push_back(hj);
-  }
-  nlohmann::json eq = nlohmann::json::array();
-  for (std::size_t k = 0; k < r.campbell.speeds_hz.size(); ++k)
-    eq.push_back({{"speed_hz", r.campbell.speeds_hz[k]},
-                  {"stable", r.campbell.status[k].ok ? nlohmann::json(r.campbell.modal[k].stable()) : nlohmann::json(nullptr)}});
-  j["equilibrium"] = eq;
-  j["interrupted"] = r.interrupted;
-  return j;
-}
 
 void write_cycles_artifacts(const CommandContext& context, const CyclesResult& r, const std::string& case_name) {
   const auto& dir = context.out();

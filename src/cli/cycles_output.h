@@ -1,9 +1,7 @@
-// Writers of a cycles analysis (transient/whirl_cycles.h): the JSON keys of README "whirl
-// cycles", cycles.csv and hopf_branches.csv, and the bifurcation diagram (max eccentricity
-// ratio of each film against speed, stable solid, unstable dashed) drawn by gnuplot.
+// Writers of a cycles analysis (transient/whirl_cycles.h; its JSON is the API's, api/cycles.cc):
+// cycles.csv and hopf_branches.csv, and the bifurcation diagram (max eccentricity ratio of
+// each film against speed, stable solid, unstable dashed) drawn by gnuplot.
 #pragma once
-
-#include <nlohmann/json.hpp>
 
 #include <string>
 
@@ -11,8 +9,6 @@
 #include "transient/whirl_cycles.h"
 
 namespace whirl::cli {
-
-nlohmann::json cycles_json(const CyclesResult& result);
 
 // cycles.csv, hopf_branches.csv, bifurcation_{stable,unstable,equilibrium}.dat and
 // bifurcation.{gp,png,svg}.
