@@ -148,9 +148,11 @@ void RunupJacobian::assemble(double cj, const ModelState& s, ModelWorkspace& ws)
   const Model& model = dae_.model();
   for (std::size_t b = 0; b < model.bearings.size(); ++b) {
     const BearingPlacement& bp = model.bearings[b];
-    // A Newton matrix: forward differences suffice (Bearing::coefficients).
-    const BearingCoefficients c =
-        bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], Differences::kForward);
+    // A Newton matrix: forward differences suffice for a floating ring (Bearing::coefficients,
+    // half its film solves); a journal's massless velocities near the wall (eps ~ 0.98, whirl
+    // cycles) need the central ones for IDA's corrector to converge (docs/numerics.md).
+    const Differences differences = bp.bearing->has_ring() ? Differences::kForward : Differences::kCentral;
+    const BearingCoefficients c = bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], differences);
     const BearingBlock& blk = blocks_[b];
     for (int a = 0; a < blk.outputs; ++a) {
       for (int j = 0; j < blk.inputs; ++j) {
