@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -99,6 +100,17 @@ ScreenDesignResult evaluate_design(const std::string& case_file, const std::vect
 // min_damping_speed_hz, wall_time_s and, for a swept design, onset_frequency_hz,
 // onset_mode_id, onset_below_range, speeds_hz and min_damping_curve (null for none).
 nlohmann::json design_result_json(const ScreenDesignResult& result);
+// verify's analyses of a model: the Campbell sweep, the run-up with the seeding perturbation
+// on (verify_runup_spec) and their comparison (compare_onsets). between(campbell) runs after
+// the sweep, before the run-up (the CLI's progress text).
+struct VerifyAnalysis {
+  CampbellDiagram campbell;
+  std::shared_ptr<const RunupRecord::Data> runup;
+  VerifyResult result;
+};
+VerifyAnalysis verify_of_model(const Model& model, const VerifyRequest& request,
+                               const std::function<void(const CampbellResult&)>& between = {});
+
 // The verify keys of docs/design.md §5 (README, "whirl verify") of one result, and the
 // summary: those keys with the campbell and runup parts.
 nlohmann::json verify_json(const std::string& case_name, const VerifyResult& v);

@@ -51,25 +51,34 @@ nlohmann::json verify_summary_json(const std::string& case_name, const VerifyRes
   return summary;
 }
 
-Verification verify(const Case& c, const VerifyRequest& request) {
-  const CaseSpec& spec = c.data().spec;
-  require_case_parts(spec, "verify", {.runup = true, .campbell_speeds = request.campbell.speeds_hz.empty()});
-  const Model& model = c.data().model();
+VerifyAnalysis verify_of_model(const Model& model, const VerifyRequest& request,
+                               const std::function<void(const CampbellResult&)>& between) {
+  const CaseSpec& spec = model.spec;
   CampbellDiagram diagram = numerical_errors_named("verify: campbell sweep", [&] {
     return campbell_of_model(model, request.campbell);
   });
+  if (between) between(diagram.data().result);
   const RunupSpec runup = verify_runup_spec(spec.runup);
   auto run = std::make_shared<const RunupRecord::Data>(numerical_errors_named(
       "verify: run-up", [&] { return runup_of_model(model, request.runup, runup); }));
   const RunupAnalysis* analysis = run->analysis ? &*run->analysis : nullptr;
   const VerifyOptions options{spec.verify.onset, spec.verify.tolerance, spec.verify.growth_tolerance};
-  const VerifyResult v = compare_onsets(diagram.data().result, run->result, analysis, options, runup.perturbation);
+  VerifyResult v = compare_onsets(diagram.data().result, run->result, analysis, options, runup.perturbation);
+  return {std::move(diagram), std::move(run), std::move(v)};
+}
+
+Verification verify(const Case& c, const VerifyRequest& request) {
+  const CaseSpec& spec = c.data().spec;
+  require_case_parts(spec, "verify", {.runup = true, .campbell_speeds = request.campbell.speeds_hz.empty()});
+  VerifyAnalysis a = verify_of_model(c.data().model(), request);
+  const VerifyResult& v = a.result;
+  const RunupAnalysis* analysis = a.runup->analysis ? &*a.runup->analysis : nullptr;
   std::vector<GrowthRateValue> growth;
   for (const GrowthComparison& g : v.growth_rates) growth.push_back({g.speed_hz, g.measured_per_s, g.linear_per_s});
+  std::string json = verify_summary_json(spec.name, v, a.campbell.data().result, a.runup->result, analysis).dump(2);
   return {to_string(v.status), v.agree, v.linear_speed_hz, v.runup_speed_hz, v.growth_onset_speed_hz,
           v.linear_frequency_hz, v.runup_frequency_hz, optional_number(v.relative_difference),
-          v.options.tolerance, std::move(growth), diagram, RunupRecord(run),
-          verify_summary_json(spec.name, v, diagram.data().result, run->result, analysis).dump(2)};
+          v.options.tolerance, std::move(growth), a.campbell, RunupRecord(a.runup), std::move(json)};
 }
 
 }  // namespace whirl

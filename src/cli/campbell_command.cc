@@ -18,11 +18,7 @@ struct CampbellCommandOptions {
 int run_campbell_command(const CampbellCommandOptions& o) {
   const CommandContext context(o.common);
   const Case c = case_of(context.read_case());
-  CampbellRequest request;
-  if (!o.speeds.empty()) request.speeds_hz = parse_speed_list("--speeds", o.speeds);
-  request.threads = o.common.threads;
-  request.progress = campbell_progress(context);
-  const CampbellDiagram diagram = campbell(c, request);
+  const CampbellDiagram diagram = campbell(c, campbell_request(context, o.speeds));
   context.end_progress();
   const CampbellResult& result = diagram.data().result;
   if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", c.name(), describe_onset(result));

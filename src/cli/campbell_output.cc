@@ -44,9 +44,13 @@ std::string csv_number(double x) { return std::isfinite(x) ? fmt::format("{}", x
 
 }  // namespace
 
+namespace {
+
 std::function<void(int, int)> campbell_progress(const CommandContext& context) {
   return [&context](int done, int total) { context.progress(fmt::format("campbell: {}/{} speeds", done, total)); };
 }
+
+}  // namespace
 
 std::string describe_onset(const CampbellResult& result) {
   std::string text;
@@ -67,13 +71,17 @@ std::string describe_onset(const CampbellResult& result) {
   return text;
 }
 
-CampbellResult sweep_campbell(const CommandContext& context, const Model& model,
-                              const std::string& speeds_override) {
+CampbellRequest campbell_request(const CommandContext& context, const std::string& speeds_override) {
   CampbellRequest request;
   if (!speeds_override.empty()) request.speeds_hz = parse_speed_list("--speeds", speeds_override);
   request.threads = context.options().threads;
   request.progress = campbell_progress(context);
-  CampbellResult result = campbell_of_model(model, request).data().result;
+  return request;
+}
+
+CampbellResult sweep_campbell(const CommandContext& context, const Model& model,
+                              const std::string& speeds_override) {
+  CampbellResult result = campbell_of_model(model, campbell_request(context, speeds_override)).data().result;
   context.end_progress();
   return result;
 }

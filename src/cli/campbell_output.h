@@ -12,8 +12,9 @@
 
 namespace whirl::cli {
 
-// The progress line of a Campbell sweep on the context: "campbell: 12/40 speeds".
-std::function<void(int, int)> campbell_progress(const CommandContext& context);
+// A sweep's request: the speeds of --speeds (else the case's), threads from the context and
+// its progress line ("campbell: 12/40 speeds").
+CampbellRequest campbell_request(const CommandContext& context, const std::string& speeds_override = "");
 
 // campbell.csv, campbell_modes.dat, campbell.{png,svg} (frequencies with 1X and 0.5X,
 // forward solid, backward dashed, onset marked) and damping.{png,svg} (damping ratio,

@@ -4,27 +4,36 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <memory>
+#include <optional>
 
 #include "stop_signal.h"
 
 namespace whirl::cli {
 
-RunupExecution execute_runup(const CommandContext& context, const Model& model,
-                             const std::optional<RunupSpec>& runup) {
+RunupRequest runup_request(const CommandContext& context) {
   RunupRequest request;
   if (context.has_out()) request.output_dir = context.out().string();
   install_stop_handlers();  // Ctrl-C ends the run cleanly; other commands just stop
   request.stop = &stop_requested();
   request.note = [&context](const std::string& text) { context.say("whirl: " + text); };
-  const auto start = std::chrono::steady_clock::now();
+  // The clock starts at the first report: verify makes the request before its Campbell sweep.
+  auto start = std::make_shared<std::optional<std::chrono::steady_clock::time_point>>();
   request.progress = [&context, start](const RunupProgressInfo& p) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto now = std::chrono::steady_clock::now();
+    if (!*start) *start = now;
+    const double wall = std::chrono::duration<double>(now - **start).count();
     const double eta = p.time_s > 0 ? wall * (p.duration_s - p.time_s) / p.time_s : 0.0;
     context.progress(fmt::format("run-up t = {:.3f} / {:.3g} s, shaft {:.5g} Hz, {} steps ({:.0f}/s), ETA {:.0f} s",
                                  p.time_s, p.duration_s, p.speed_hz, p.steps,
                                  wall > 0 ? p.steps / wall : 0.0, eta));
   };
-  RunupRecord::Data data = runup_of_model(model, request, runup);
+  return request;
+}
+
+RunupExecution execute_runup(const CommandContext& context, const Model& model,
+                             const std::optional<RunupSpec>& runup) {
+  RunupRecord::Data data = runup_of_model(model, runup_request(context), runup);
   context.end_progress();
   return {std::move(data.result), std::move(data.analysis)};
 }

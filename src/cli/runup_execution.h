@@ -14,6 +14,10 @@ struct RunupExecution {
   std::optional<RunupAnalysis> analysis;  // absent when the recording is too short
 };
 
+// A run-up's request on the context: --out/runup.csv, the progress line on stderr, a clean
+// stop on SIGINT/SIGTERM (the handlers installed here).
+RunupRequest runup_request(const CommandContext& context);
+
 // Starts from the static equilibrium at the start speed, streams the channels to --out/runup.csv (if --out), shows progress on stderr, stops
 // cleanly on SIGINT/SIGTERM, and analyses what was recorded, whatever the outcome.
 // runup: replaces the case's [runup] (verify's, with the seeding perturbation on).

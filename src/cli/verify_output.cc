@@ -113,21 +113,22 @@ int verify_exit_code(VerifyStatus status) {
 VerifyReport verify_model(const CommandContext& context, const Model& model) {
   const CaseSpec& spec = model.spec;
   context.say(fmt::format("whirl verify {}: linear analysis", spec.name));
-  const CampbellResult campbell = sweep_campbell(context, model);
-  context.say(fmt::format("whirl verify {}: {}run-up", spec.name, describe_onset(campbell)));
-  const RunupSpec runup = verify_runup_spec(spec.runup);
-  const RunupExecution run = execute_runup(context, model, runup);
-  const RunupAnalysis* analysis = run.analysis ? &*run.analysis : nullptr;
+  const VerifyAnalysis a = verify_of_model(
+      model, {campbell_request(context), runup_request(context)}, [&](const CampbellResult& campbell) {
+        context.end_progress();
+        context.say(fmt::format("whirl verify {}: {}run-up", spec.name, describe_onset(campbell)));
+      });
+  context.end_progress();
+  const CampbellResult& campbell = a.campbell.data().result;
+  const RunupResult& run = a.runup->result;
+  const RunupAnalysis* analysis = a.runup->analysis ? &*a.runup->analysis : nullptr;
   VerifyReport report;
-  const VerifyOptions options{spec.verify.onset, spec.verify.tolerance, spec.verify.growth_tolerance};
-  const VerifyResult& v = report.outcome =
-      compare_onsets(campbell, run.result, analysis, options, runup.perturbation);
-  report.summary = verify_summary_json(spec.name, v, campbell, run.result, analysis);
+  const VerifyResult& v = report.outcome = a.result;
+  report.summary = verify_summary_json(spec.name, v, campbell, run, analysis);
   if (context.has_out()) {
     write_campbell_artifacts(context, campbell, spec.name);
-    if (analysis) write_spectrogram(context, run.result, *analysis, spec.name + ": run-up spectrogram");
-    write_orbits_and_histories(context, model, run.result, default_orbit_speeds(run.result), 10,
-                               spec.name);
+    if (analysis) write_spectrogram(context, run, *analysis, spec.name + ": run-up spectrogram");
+    write_orbits_and_histories(context, model, run, default_orbit_speeds(run), 10, spec.name);
     write_growth_rates(context, v);
     write_summary_figure(context, campbell, v, spec.name + ": linear analysis vs run-up",
                          analysis != nullptr);
