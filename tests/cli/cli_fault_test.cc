@@ -206,6 +206,13 @@ TEST(CliFault, UnknownCommandAndOptionAreNamed) {
   EXPECT_EQ(run_whirl("--version").exit_code, 0);
 }
 
+// Waits (up to 2 s) until process $p catches SIGTERM (bit 14 of SigCgt): a signal before main()
+// has installed the handlers would kill it whatever whirl does (the dynamic loading of a
+// loaded machine can take longer than a fixed sleep).
+const std::string kAfterHandlers =
+    "for i in $(seq 200); do m=$(grep SigCgt /proc/$p/status | cut -f2); "
+    "[ -n \"$m\" ] && (( (16#$m >> 14) & 1 )) && break; sleep 0.01; done; ";
+
 // F14: SIGTERM during the start (the 6-lobe turbocharger's start equilibrium, which ends
 // after about 0.2 s in a Release build) ends the run like a later one: exit 130 and the
 // summary written.
@@ -213,7 +220,7 @@ TEST(CliFault, EarlySigtermKeepsWhatExists) {
   const fs::path out = fresh_dir("sigterm");
   const fs::path rc = fresh_dir("sigterm_rc");
   const std::string script = std::string(WHIRL_EXE) + " runup " + turbocharger() + " --quiet --out " + out.string() +
-                             " & p=$!; sleep 0.1; kill -TERM $p; wait $p; echo $? > " + rc.string();
+                             " & p=$!; " + kAfterHandlers + "kill -TERM $p; wait $p; echo $? > " + rc.string();
   ASSERT_EQ(std::system(("bash -c '" + script + "' >/dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(read_file(rc), "130\n");
   ASSERT_TRUE(fs::exists(out / "runup.json"));
