@@ -3,6 +3,7 @@
 // and --set overrides. Expected SI values follow from the SI definitions of the units
 // (1 bar = 1e5 Pa, 1 rpm = 1/60 Hz, 1 deg = pi/180 rad).
 #include "io/case_reader.h"
+#include "support/small_case_text.h"
 
 #include <gtest/gtest.h>
 
@@ -203,46 +204,14 @@ stiffness = [ [[1e6, 0], [0, 1e6]], [[2e6, 0], [0, 2e6]] ]
 speeds = [10, 20, "3000 rpm"]
 )";
 
-// A small valid case for the error tests (line numbers matter).
-const std::string kSmall = R"([rotor]
-[[rotor.nodes]]
-name = "journal"
-x = 0.0
-mass = 0.5
-[[rotor.nodes]]
-name = "disk"
-x = 0.1
-mass = 2.5
-[[rotor.springs]]
-between = ["journal", "disk"]
-stiffness = "3e6 N/m"
-[[bearings]]
-name = "left"
-at = "journal"
-type = "journal"
-[bearings.film]
-radius = "9 mm"
-length = "10 mm"
-clearance = "32 um"
-viscosity = "6.4 mPa s"
-)";
+using test::kSmallCase;
+using test::problems_of;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
   return text;
-}
-
-std::vector<std::string> problems_of(const std::string& text,
-                                     const std::vector<std::string>& overrides = {}) {
-  try {
-    read_case_string(text, "case.toml", overrides);
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
 }
 
 // The case has exactly one problem and it starts with prefix and contains part.
@@ -422,37 +391,37 @@ TEST(CaseReader, ShaftExampleNodesAndBearings) {
 }
 
 TEST(CaseReader, SmallCaseIsValid) {
-  const CaseSpec c = read_case_string(kSmall, "case.toml");
+  const CaseSpec c = read_case_string(kSmallCase, "case.toml");
   EXPECT_EQ(c.bearings.size(), 1u);
   EXPECT_EQ(c.bearings[0].film.model, FilmModelKind::kShort);  // default
 }
 
 TEST(CaseReader, SyntaxErrorHasLineAndColumn) {
-  expect_one_problem(problems_of(replaced(kSmall, "radius = \"9 mm\"", "radius = = 3")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "radius = \"9 mm\"", "radius = = 3")),
                      "case.toml:18:10: Error while parsing value");
 }
 
 TEST(CaseReader, WrongType) {
-  expect_one_problem(problems_of(replaced(kSmall, "length = \"10 mm\"", "length = true")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "length = \"10 mm\"", "length = true")),
                      "case.toml:19:10: bearings[0].film.length = true; expected a length");
 }
 
 TEST(CaseReader, NegativeLengthMessageOfTheDesign) {
-  expect_one_problem(problems_of(replaced(kSmall, "clearance = \"32 um\"", "clearance = -3.2e-05")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "clearance = \"32 um\"", "clearance = -3.2e-05")),
                      "case.toml:20:13: bearings[0].film.clearance = -3.2e-05 m; expected > 0");
   expect_one_problem(
-      problems_of(replaced(kSmall, "clearance = \"32 um\"", "clearance = \"-32 um\"")),
+      problems_of(replaced(kSmallCase, "clearance = \"32 um\"", "clearance = \"-32 um\"")),
       "case.toml:20:13: bearings[0].film.clearance = -3.2e-05 m (\"-32 um\"); "
       "expected > 0");
 }
 
 TEST(CaseReader, ZeroLength) {
-  expect_one_problem(problems_of(replaced(kSmall, "radius = \"9 mm\"", "radius = 0")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "radius = \"9 mm\"", "radius = 0")),
                      "case.toml:18:10: bearings[0].film.radius = 0 m; expected > 0");
 }
 
 TEST(CaseReader, UnknownKeyWithSuggestion) {
-  const auto p = problems_of(replaced(kSmall, "viscosity =", "viscocity ="));
+  const auto p = problems_of(replaced(kSmallCase, "viscosity =", "viscocity ="));
   ASSERT_EQ(p.size(), 2u) << ::testing::PrintToString(p);
   EXPECT_EQ(p[0],
             "case.toml:17:1: bearings[0].film: missing key 'viscosity'; expected a "
@@ -461,35 +430,35 @@ TEST(CaseReader, UnknownKeyWithSuggestion) {
             "case.toml:21:13: bearings[0].film.viscocity = \"6.4 mPa s\"; unknown key "
             "(did you mean 'viscosity'?)");
   // Far from every key: the valid keys are listed.
-  const auto q = problems_of(kSmall + "colour = 3\n");
+  const auto q = problems_of(kSmallCase + "colour = 3\n");
   ASSERT_EQ(q.size(), 1u);
   EXPECT_EQ(
       q[0].rfind("case.toml:22:10: bearings[0].film.colour = 3; unknown key (valid keys: ", 0), 0u)
       << q[0];
   // A key of another bearing type.
-  expect_one_problem(problems_of(replaced(kSmall, "type = \"journal\"",
+  expect_one_problem(problems_of(replaced(kSmallCase, "type = \"journal\"",
                                           "type = \"journal\"\n"
                                           "ring_mass = 1")),
                      "case.toml:17:13: bearings[0].ring_mass = 1; unknown key here (only for "
                      "type = \"floating_ring\")");
-  expect_one_problem(problems_of("[rotr]\n" + kSmall),
+  expect_one_problem(problems_of("[rotr]\n" + kSmallCase),
                      "case.toml:1:1: rotr: unknown table (did you mean 'rotor'?)");
 }
 
 TEST(CaseReader, UnknownUnit) {
-  expect_one_problem(problems_of(replaced(kSmall, "\"6.4 mPa s\"", "\"6.4 mPa x\"")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "\"6.4 mPa s\"", "\"6.4 mPa x\"")),
                      "case.toml:21:13: bearings[0].film.viscosity = \"6.4 mPa x\"; unknown unit "
                      "'x' in 'mPa x'");
 }
 
 TEST(CaseReader, UnitOfWrongDimension) {
-  expect_one_problem(problems_of(replaced(kSmall, "\"6.4 mPa s\"", "\"6.4 mm\"")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "\"6.4 mPa s\"", "\"6.4 mm\"")),
                      "case.toml:21:13: bearings[0].film.viscosity = \"6.4 mm\"; unit 'mm' is a "
                      "length; expected a viscosity");
 }
 
 TEST(CaseReader, UnknownEnumListsTheValidNames) {
-  expect_one_problem(problems_of(kSmall + "model = \"reynold\"\n"),
+  expect_one_problem(problems_of(kSmallCase + "model = \"reynold\"\n"),
                      "case.toml:22:9: bearings[0].film.model = \"reynold\"; expected one of "
                      "\"short\", \"long\", \"reynolds\" (did you mean \"reynolds\"?)");
 }
@@ -497,7 +466,7 @@ TEST(CaseReader, UnknownEnumListsTheValidNames) {
 // The gap-following phi grid (docs/case-format.md): uniform by default, from the file or
 // --set, a misspelt name lists the valid ones, and supply zones refuse it.
 TEST(CaseReader, PhiGridKey) {
-  const std::string reynolds = kSmall + "model = \"reynolds\"\n";
+  const std::string reynolds = kSmallCase + "model = \"reynolds\"\n";
   EXPECT_EQ(read_case_string(reynolds, "case.toml", {}).bearings[0].film.phi_grid,
             PhiGridKind::kUniform);
   EXPECT_EQ(read_case_string(reynolds + "phi_grid = \"gap\"\n", "case.toml", {})
@@ -517,22 +486,22 @@ TEST(CaseReader, PhiGridKey) {
 }
 
 TEST(CaseReader, NodeThatDoesNotExistListsNearestNodes) {
-  expect_one_problem(problems_of(replaced(kSmall, "at = \"journal\"", "at = \"jornal\"")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "at = \"journal\"", "at = \"jornal\"")),
                      "case.toml:15:6: bearings[0].at = \"jornal\"; expected a node name or an x "
                      "position: no node is named 'jornal' (nearest nodes: journal (x = 0 m), "
                      "disk (x = 0.1 m))");
-  expect_one_problem(problems_of(replaced(kSmall, "at = \"journal\"", "at = \"90 mm\"")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "at = \"journal\"", "at = \"90 mm\"")),
                      "case.toml:15:6: bearings[0].at = \"90 mm\"; expected the position of a "
                      "node: no node at x = 0.09 m (nearest nodes: disk (x = 0.1 m), journal "
                      "(x = 0 m))");
   expect_one_problem(
-      problems_of(replaced(kSmall, "between = [\"journal\", \"disk\"]", "between = [0, \"dsc\"]")),
+      problems_of(replaced(kSmallCase, "between = [\"journal\", \"disk\"]", "between = [0, \"dsc\"]")),
       "case.toml:11:15: rotor.springs[0].between[1] = \"dsc\"; expected a node name, an x "
       "position or \"ground\": no node is named 'dsc'");
 }
 
 TEST(CaseReader, PositionOfTwoNodesAsksForTheName) {
-  const auto text = replaced(replaced(kSmall, "x = 0.1", "x = 0.0"), "at = \"journal\"", "at = 0");
+  const auto text = replaced(replaced(kSmallCase, "x = 0.1", "x = 0.0"), "at = \"journal\"", "at = 0");
   expect_one_problem(problems_of(text),
                      "case.toml:15:6: bearings[0].at = 0; x = 0 m is "
                      "ambiguous: nodes 'journal', 'disk' are all there; "
@@ -547,7 +516,7 @@ TEST(CaseReader, EmptyRotor) {
 }
 
 TEST(CaseReader, TwoProblemsBothReported) {
-  const auto text = replaced(replaced(kSmall, "clearance = \"32 um\"", "clearance = 0"),
+  const auto text = replaced(replaced(kSmallCase, "clearance = \"32 um\"", "clearance = 0"),
                              "mass = 2.5", "mass = -2.5");
   try {
     read_case_string(text, "case.toml");
@@ -571,7 +540,7 @@ TEST(CaseReader, MissingFileNamesThePath) {
 
 TEST(CaseReader, ReadsAFile) {
   const std::string path = ::testing::TempDir() + "whirl_case_reader_test.toml";
-  std::ofstream(path) << replaced(kSmall, "clearance = \"32 um\"", "clearance = -1");
+  std::ofstream(path) << replaced(kSmallCase, "clearance = \"32 um\"", "clearance = -1");
   const auto p = [&] {
     try {
       read_case(path);
@@ -587,13 +556,13 @@ TEST(CaseReader, ReadsAFile) {
 
 TEST(CaseReader, ConstraintsOfFilmsAndRotor) {
   // grid >= 8 x 4
-  expect_one_problem(problems_of(kSmall + "model = \"reynolds\"\ngrid = [48, 3]\n"),
+  expect_one_problem(problems_of(kSmallCase + "model = \"reynolds\"\ngrid = [48, 3]\n"),
                      "case.toml:23:13: bearings[0].film.grid[1] = 3; expected an integer >= 4");
   // lobe amplitude in [0, 1)
-  expect_one_problem(problems_of(kSmall + "[bearings.film.profile]\nlobes = 3\namplitude = 1.0\n"),
+  expect_one_problem(problems_of(kSmallCase + "[bearings.film.profile]\nlobes = 3\namplitude = 1.0\n"),
                      "case.toml:24:13: bearings[0].film.profile.amplitude = 1; expected in [0, 1)");
   // supply zone inside the bearing, pressure >= cavitation pressure
-  const auto supply = problems_of(kSmall +
+  const auto supply = problems_of(kSmallCase +
                                   "[[bearings.film.supply]]\nphi_deg = [60, -60]\n"
                                   "x = [\"-6 mm\", 0]\npressure = -1\n");
   ASSERT_EQ(supply.size(), 3u) << ::testing::PrintToString(supply);
@@ -607,12 +576,12 @@ TEST(CaseReader, ConstraintsOfFilmsAndRotor) {
             "case.toml:25:12: bearings[0].film.supply[0].pressure = -1 Pa; "
             "expected >= 0");
   // A disk with inertia on a lumped node off the shaft would lose it.
-  expect_one_problem(problems_of(kSmall + "[[rotor.disks]]\nat = \"disk\"\nmass = 1\n"
+  expect_one_problem(problems_of(kSmallCase + "[[rotor.disks]]\nat = \"disk\"\nmass = 1\n"
                                           "polar_inertia = 1e-6\n"),
                      "case.toml:25:17: rotor.disks[0].polar_inertia = 1e-06 kg m^2; expected 0 "
                      "at disk (x = 0.1 m), a lumped node off the shaft");
   // Bearing names are unique.
-  expect_one_problem(problems_of(kSmall + "[[bearings]]\nname = \"left\"\nat = \"disk\"\n"
+  expect_one_problem(problems_of(kSmallCase + "[[bearings]]\nname = \"left\"\nat = \"disk\"\n"
                                           "type = \"linear\"\nstiffness = [[1, 0], [0, 1]]\n"),
                      "case.toml:23:8: bearings[1].name = \"left\"; expected a unique name "
                      "('left' is also bearings[0])");
@@ -641,11 +610,11 @@ TEST(CaseReader, ConstraintsOfFilmsAndRotor) {
 
 TEST(CaseReader, BearingTypesRingAndPressures) {
   // An unknown type is reported once; the keys of the type are not checked.
-  expect_one_problem(problems_of(replaced(kSmall, "type = \"journal\"", "type = \"jurnal\"")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "type = \"journal\"", "type = \"jurnal\"")),
                      "case.toml:16:8: bearings[0].type = \"jurnal\"; expected one of \"journal\", "
                      "\"floating_ring\", \"linear\" (did you mean \"journal\"?)");
   // Pressures are absolute: the ambient pressure cannot be below the cavitation pressure.
-  expect_one_problem(problems_of(kSmall + "cavitation_pressure = \"0.5 bar\"\n"
+  expect_one_problem(problems_of(kSmallCase + "cavitation_pressure = \"0.5 bar\"\n"
                                           "ambient_pressure = \"0.2 bar\"\n"),
                      "case.toml:23:20: bearings[0].film.ambient_pressure = 20000 Pa (\"0.2 bar\"); "
                      "expected >= 50000 Pa");
@@ -655,7 +624,7 @@ TEST(CaseReader, BearingTypesRingAndPressures) {
                      "case.toml:58:10: bearings[0].outer.radius = 0.00376 m; "
                      "expected > inner.radius + inner.clearance = 0.003765 m");
   // A linear bearing needs a stiffness or a table; matrices are 2x2.
-  const auto lin = problems_of(kSmall +
+  const auto lin = problems_of(kSmallCase +
                                "[[bearings]]\nat = \"disk\"\ntype = \"linear\"\n"
                                "damping = [[1, 2], [3]]\n");
   ASSERT_EQ(lin.size(), 2u) << ::testing::PrintToString(lin);
@@ -670,7 +639,7 @@ TEST(CaseReader, BearingTypesRingAndPressures) {
 }
 
 TEST(CaseReader, ConstraintsOfAnalyses) {
-  const auto p = problems_of(kSmall +
+  const auto p = problems_of(kSmallCase +
                              "[campbell]\nspeeds = {from = 100, to = 50, count = 0}\n"
                              "[runup]\nspeed_start = 10\nspeed_end = 100\nhold = 3\n"
                              "ramp_end = 2\nduration = 5\nsample_rate = \"100 rpm\"\n"
@@ -688,7 +657,7 @@ TEST(CaseReader, ConstraintsOfAnalyses) {
 
 TEST(CaseReaderSet, NumberStringArrayAndInlineTable) {
   const CaseSpec c =
-      read_case_string(kSmall, "case.toml",
+      read_case_string(kSmallCase, "case.toml",
                        {"bearings.0.film.clearance=40e-6", "bearings.0.film.viscosity=5 mPa s",
                         "bearings.0.film.model=\"reynolds\"", "bearings.0.film.grid=[48,12]",
                         "campbell.speeds={from=10,to=100,count=5}", "rotor.nodes.1.mass=3"});
@@ -710,58 +679,58 @@ TEST(CaseReaderSet, CreatesNewTables) {
   EXPECT_EQ(c.bearings[1].film.profile->lobes, 4);
   EXPECT_EQ(c.bearings[1].film.profile->amplitude, 0.2);
   // A missing key in a table made by --set names the argument that made it.
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.profile.amplitude=0.1"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.profile.amplitude=0.1"}),
                      "--set bearings.0.film.profile.amplitude=0.1: bearings[0].film.profile: "
                      "missing key 'lobes'; expected an integer >= 1");
 }
 
 TEST(CaseReaderSet, BadPathAndBadValueNameTheArgument) {
-  expect_one_problem(problems_of(kSmall, {"bearings.3.at=0"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.3.at=0"}),
                      "--set bearings.3.at=0: 'bearings' is an array of 1 element(s); expected "
                      "an index 0..0 in place of '3'");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.name.x=1"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.name.x=1"}),
                      "--set bearings.0.name.x=1: 'bearings.0.name' is a value (\"left\"), not a "
                      "table or array");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearance=-1"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.clearance=-1"}),
                      "--set bearings.0.film.clearance=-1: bearings[0].film.clearance = -1 m; "
                      "expected > 0");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearance=3 mm/s"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.clearance=3 mm/s"}),
                      "--set bearings.0.film.clearance=3 mm/s: bearings[0].film.clearance = "
                      "\"3 mm/s\"; unit 'mm/s' is a velocity; expected a length");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.grid=[48,"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.grid=[48,"}),
                      "--set bearings.0.film.grid=[48,: VALUE is not a TOML value");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearence=1e-5"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.clearence=1e-5"}),
                      "--set bearings.0.film.clearence=1e-5: bearings[0].film.clearence = 1e-05; "
                      "unknown key (did you mean 'clearance'?)");
-  expect_one_problem(problems_of(kSmall, {"verify.tolerance"}),
+  expect_one_problem(problems_of(kSmallCase, {"verify.tolerance"}),
                      "--set verify.tolerance: expected KEY=VALUE");
-  expect_one_problem(problems_of(kSmall, {"verify..tolerance=1"}),
+  expect_one_problem(problems_of(kSmallCase, {"verify..tolerance=1"}),
                      "--set verify..tolerance=1: key 'verify..tolerance' has an empty part");
 }
 
 // The Reynolds solvers order the periodic phi grid red-black: an odd n_phi is refused at
 // its place in the file, or at the --set argument that wrote it.
 TEST(CaseReader, OddPhiGridIsRefusedWithItsLocation) {
-  const std::string text = kSmall + "grid = [47, 12]\n";
+  const std::string text = kSmallCase + "grid = [47, 12]\n";
   expect_one_problem(problems_of(text),
                      "case.toml:22:9: bearings[0].film.grid[0] = 47; expected an even n_phi",
                      "red-black");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.grid=[47,12]"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.grid=[47,12]"}),
                      "--set bearings.0.film.grid=[47,12]: bearings[0].film.grid[0] = 47; "
                      "expected an even n_phi");
-  EXPECT_EQ(read_case_string(kSmall + "grid = [46, 12]\n", "case.toml").bearings[0].film.n_phi, 46);
+  EXPECT_EQ(read_case_string(kSmallCase + "grid = [46, 12]\n", "case.toml").bearings[0].film.n_phi, 46);
 }
 
 // n_phi * n_x overflowed int at 65536 x 65536 (a crash); the grid is bounded by memory.
 TEST(CaseReader, FilmGridIsBoundedByMemory) {
-  expect_one_problem(problems_of(kSmall + "grid = [65536, 65536]\n"),
+  expect_one_problem(problems_of(kSmallCase + "grid = [65536, 65536]\n"),
                      "case.toml:22:8: bearings[0].film.grid = [65536, 65536]; expected at most "
                      "1048576 nodes n_phi * n_x (4294967296 here)",
                      "bytes per node and thread");
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.grid=[2048,514]"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.grid=[2048,514]"}),
                      "--set bearings.0.film.grid=[2048,514]: bearings[0].film.grid = [2048, 514]; "
                      "expected at most 1048576 nodes");
-  const CaseSpec c = read_case_string(kSmall + "grid = [2048, 512]\n", "case.toml");  // the bound
+  const CaseSpec c = read_case_string(kSmallCase + "grid = [2048, 512]\n", "case.toml");  // the bound
   EXPECT_EQ(c.bearings[0].film.n_phi * c.bearings[0].film.n_x, 1 << 20);
 }
 
@@ -771,22 +740,22 @@ TEST(CaseReader, FilmClearanceIsBoundedByTheRadius) {
   const std::string reason =
       "a radial clearance between 1e-5 R and R (R = 0.009 m), the range of thin films (journal "
       "bearings have c/R near 1e-3)";
-  expect_one_problem(problems_of(replaced(kSmall, "clearance = \"32 um\"", "clearance = 1e-200")),
+  expect_one_problem(problems_of(replaced(kSmallCase, "clearance = \"32 um\"", "clearance = 1e-200")),
                      "case.toml:20:13: bearings[0].film.clearance = 1e-200 m; expected in (9e-08, "
                      "0.009) m: " + reason);
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearance=9 mm"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.clearance=9 mm"}),
                      "--set bearings.0.film.clearance=9 mm: bearings[0].film.clearance = 0.009 m "
                      "(\"9 mm\"); expected in (9e-08, 0.009) m: " + reason);
-  expect_one_problem(problems_of(kSmall, {"bearings.0.film.clearance=89 nm"}),
+  expect_one_problem(problems_of(kSmallCase, {"bearings.0.film.clearance=89 nm"}),
                      "--set bearings.0.film.clearance=89 nm: bearings[0].film.clearance = 8.9e-08 m");
   // Just inside the bounds.
-  EXPECT_SI(read_case_string(kSmall, "case.toml", {"bearings.0.film.clearance=91 nm"})
+  EXPECT_SI(read_case_string(kSmallCase, "case.toml", {"bearings.0.film.clearance=91 nm"})
                 .bearings[0].film.clearance, 91e-9);
-  EXPECT_SI(read_case_string(kSmall, "case.toml", {"bearings.0.film.clearance=8.99 mm"})
+  EXPECT_SI(read_case_string(kSmallCase, "case.toml", {"bearings.0.film.clearance=8.99 mm"})
                 .bearings[0].film.clearance, 8.99e-3);
   // relative_clearance = c/R in (1e-5, 1).
   const auto relative = [](const std::string& value) {
-    return replaced(kSmall, "clearance = \"32 um\"", "relative_clearance = " + value);
+    return replaced(kSmallCase, "clearance = \"32 um\"", "relative_clearance = " + value);
   };
   expect_one_problem(problems_of(relative("9e-6")),
                      "case.toml:20:22: bearings[0].film.relative_clearance = 9e-06; expected in "
@@ -805,18 +774,18 @@ TEST(CaseReader, FilmClearanceIsBoundedByTheRadius) {
 
 // The count of a [campbell].speeds range has the command line's bound (--speeds), kMaxListLength.
 TEST(CaseReader, CampbellSpeedCountHasTheCommandLineBound) {
-  const std::string campbell = kSmall + "[campbell]\nspeeds = {from = 10, to = 100, count = ";
+  const std::string campbell = kSmallCase + "[campbell]\nspeeds = {from = 10, to = 100, count = ";
   EXPECT_EQ(kMaxListLength, 100000);
   const CaseSpec c = read_case_string(campbell + "100000}\n", "case.toml");
   ASSERT_EQ(c.campbell.speeds_hz.size(), 100000u);
   EXPECT_EQ(c.campbell.speeds_hz.back(), 100.0);
   expect_one_problem(problems_of(campbell + "100001}\n"),
                      "case.toml:23:40: campbell.speeds.count = 100001; expected an integer <= 100000");
-  expect_one_problem(problems_of(kSmall, {"campbell.speeds={from=10,to=100,count=1000000}"}),
+  expect_one_problem(problems_of(kSmallCase, {"campbell.speeds={from=10,to=100,count=1000000}"}),
                      "--set campbell.speeds={from=10,to=100,count=1000000}: campbell.speeds.count = "
                      "1000000; expected an integer <= 100000");
   // A list of speeds, likewise.
-  std::string list = kSmall + "[campbell]\nspeeds = [1";
+  std::string list = kSmallCase + "[campbell]\nspeeds = [1";
   for (int i = 2; i <= 100001; ++i) list.append(",").append(std::to_string(i));
   expect_one_problem(problems_of(list + "]\n"),
                      "case.toml:23:10: campbell.speeds = [100001 speeds]; expected at most 100000 "
@@ -825,7 +794,7 @@ TEST(CaseReader, CampbellSpeedCountHasTheCommandLineBound) {
 
 // Channel names are known from the nodes and bearings: a typo is refused before any run.
 TEST(CaseReader, UnknownChannelsAreRefused) {
-  const std::string runup = kSmall + "[runup]\nspeed_start = 1\nspeed_end = 2\nduration = 1\n";
+  const std::string runup = kSmallCase + "[runup]\nspeed_start = 1\nspeed_end = 2\nduration = 1\n";
   expect_one_problem(problems_of(runup + "record = [\"disk.y\", \"nowhere.q\"]\n"),
                      "case.toml:26:21: runup.record[1] = \"nowhere.q\"; expected one of the "
                      "channels of this case: time, speed, journal.y, journal.z, disk.y, disk.z, "
@@ -834,7 +803,7 @@ TEST(CaseReader, UnknownChannelsAreRefused) {
   expect_one_problem(problems_of(runup, {"runup.record=[\"nowhere.q\"]", "spectrogram.channel=disk.y"}),
                      "--set runup.record=[\"nowhere.q\"]: runup.record[0] = \"nowhere.q\"; "
                      "expected one of the channels");
-  expect_one_problem(problems_of(kSmall, {"spectrogram.channel=dsk.y"}),
+  expect_one_problem(problems_of(kSmallCase, {"spectrogram.channel=dsk.y"}),
                      "--set spectrogram.channel=dsk.y: spectrogram.channel = \"dsk.y\"; expected "
                      "a channel of this case (did you mean \"disk.y\"?)");
   // A channel that exists but is not recorded has no spectrogram.
@@ -850,7 +819,7 @@ TEST(CaseReader, UnknownChannelsAreRefused) {
 // Channels are not checked against a rotor or bearings that had problems of their own
 // (the names would be wrong, not the channel).
 TEST(CaseReader, ChannelsAreNotCheckedAfterRotorProblems) {
-  expect_one_problem(problems_of(replaced(kSmall, "name = \"left\"", "name = 3"),
+  expect_one_problem(problems_of(replaced(kSmallCase, "name = \"left\"", "name = 3"),
                                  {"spectrogram.channel=left.eps"}),
                      "case.toml:14:8: bearings[0].name = 3; expected a string");
 }
@@ -859,7 +828,7 @@ TEST(CaseReader, ChannelsAreNotCheckedAfterRotorProblems) {
 // note; a file that mixes them, or a --set of such a key, stays an error.
 TEST(CaseReaderSet, ProfileSwitchIgnoresTheOtherProfilesKeys) {
   const std::string runup =
-      kSmall + "[runup]\nspeed_start = 10\nspeed_end = 100\nramp_end = 2\nduration = 3\n";
+      kSmallCase + "[runup]\nspeed_start = 10\nspeed_end = 100\nramp_end = 2\nduration = 3\n";
   const CaseSpec c = read_case_string(runup, "case.toml", {"runup.profile=constant"});
   EXPECT_EQ(c.runup.profile, SpeedProfileKind::kConstant);
   EXPECT_EQ(c.runup.speed_end_hz, 10.0);

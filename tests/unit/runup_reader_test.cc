@@ -5,47 +5,19 @@
 
 #include "io/case_reader.h"
 #include "io/input_error.h"
+#include "support/small_case_text.h"
 
 namespace whirl {
 namespace {
 
-const std::string kCase = R"([rotor]
-[[rotor.nodes]]
-name = "journal"
-x = 0.0
-mass = 0.5
-[[rotor.nodes]]
-name = "disk"
-x = 0.1
-mass = 2.5
-[[rotor.springs]]
-between = ["journal", "disk"]
-stiffness = "3e6 N/m"
-[[bearings]]
-name = "left"
-at = "journal"
-type = "journal"
-[bearings.film]
-radius = "9 mm"
-length = "10 mm"
-clearance = "32 um"
-viscosity = "6.4 mPa s"
-[runup]
+const std::string kCase = test::kSmallCase + R"([runup]
 profile = "linear"
 speed_start = 10
 speed_end = 100
 duration = 1.0
 )";
 
-std::vector<std::string> problems_of(const std::string& text) {
-  try {
-    read_case_string(text, "case.toml");
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
-}
+using test::problems_of;
 
 TEST(RunupReader, PerturbationIsOffWithoutItsSection) {
   const CaseSpec c = read_case_string(kCase, "case.toml");
