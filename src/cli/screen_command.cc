@@ -143,6 +143,43 @@ nlohmann::json screen_summary(const std::string& case_name, const ScreenTable& t
           {"verify_top", verified}};
 }
 
+// How a screen ran: complete or interrupted, on how many processes, since when.
+struct ScreenRun {
+  bool complete;
+  int processes;
+  std::chrono::steady_clock::time_point start;
+};
+
+// Writes the screen's summary (JSON, CSV, figures, the text table) and returns the exit
+// code: interrupted, else verify's code of the best designs, else whether all designs failed.
+int report_screen(const ScreenOptions& o, const CommandContext& context, const std::string& case_name,
+                  const ScreenTable& table, ScreenCounts counts, const ScreenRun& run,
+                  const nlohmann::json& verified, int verify_code) {
+  for (const ScreenDesign& d : table.designs) {
+    counts.failed += d.result.status == DesignStatus::kFailed;
+    counts.invalid += d.result.status == DesignStatus::kInvalid;
+  }
+  nlohmann::json summary = screen_summary(case_name, table, counts, !run.complete, verified);
+  summary["processes"] = run.processes;
+  summary["threads"] = o.common.threads;
+  summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
+  if (context.has_out()) {
+    write_screen_csv(context.out(), table);
+    write_screen_map(context.out(), table, case_name);
+    write_screen_damping(context.out(), table, case_name, kPlottedDesigns);
+  }
+  const std::size_t total = table.grid.size();
+  if (!o.common.json && !o.common.quiet)
+    fmt::print("{}: {} of {} designs (computed {}, done before {}, failed {}, invalid {}){}\n{}", case_name,
+               table.designs.size(), total, counts.computed, counts.skipped, counts.failed, counts.invalid,
+               run.complete ? "" : " - interrupted, rerun the same command to resume",
+               describe_screen(table, kShownDesigns));
+  context.finish("screen", summary);
+  if (!run.complete) return kInterrupted;  // as an interrupted run-up
+  if (verify_code != kSuccess) return verify_code;
+  return counts.failed + counts.invalid == table.designs.size() ? kNumericalFailure : kSuccess;
+}
+
 int run_screen(const ScreenOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   install_stop_handlers();  // Ctrl-C: finish the designs in flight, keep the journal
@@ -209,28 +246,8 @@ int run_screen(const ScreenOptions& o) {
   if (complete && o.verify_top > 0) verified = verify_best(context, table, o.verify_top, exit_code);
 
   ScreenCounts counts{computed, skipped, 0, 0};
-  for (const ScreenDesign& d : table.designs) {
-    counts.failed += d.result.status == DesignStatus::kFailed;
-    counts.invalid += d.result.status == DesignStatus::kInvalid;
-  }
-  nlohmann::json summary = screen_summary(base.name, table, counts, !complete, verified);
-  summary["processes"] = processes.size();
-  summary["threads"] = o.common.threads;
-  summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (context.has_out()) {
-    write_screen_csv(context.out(), table);
-    write_screen_map(context.out(), table, base.name);
-    write_screen_damping(context.out(), table, base.name, kPlottedDesigns);
-  }
-  if (!o.common.json && !o.common.quiet)
-    fmt::print("{}: {} of {} designs (computed {}, done before {}, failed {}, invalid {}){}\n{}", base.name,
-               table.designs.size(), grid.size(), computed, skipped, counts.failed, counts.invalid,
-               complete ? "" : " - interrupted, rerun the same command to resume",
-               describe_screen(table, kShownDesigns));
-  context.finish("screen", summary);
-  if (!complete) return kInterrupted;  // as an interrupted run-up
-  if (exit_code != kSuccess) return exit_code;
-  return counts.failed + counts.invalid == table.designs.size() ? kNumericalFailure : kSuccess;
+  const ScreenRun run{complete, processes.size(), start};
+  return report_screen(o, context, base.name, table, counts, run, verified, exit_code);
 }
 
 }  // namespace
