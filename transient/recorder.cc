@@ -93,13 +93,7 @@ ModelChannels::ModelChannels(const Model& model, const std::vector<std::string>&
     all_sources.push_back(src);
     by_default.push_back(dflt);
   };
-  const RotorSpec& rotor = model.spec.rotor;
-  std::set<int> marked;
-  for (std::size_t i = 0; i < rotor.nodes.size(); ++i)
-    if (!rotor.nodes[i].name.empty()) marked.insert(static_cast<int>(i));
-  for (const auto& b : model.spec.bearings) marked.insert(b.node);
-  for (const auto& d : rotor.disks) marked.insert(d.node);
-  for (const auto& u : rotor.unbalance) marked.insert(u.node);
+  const std::set<int> marked = recorded_nodes(model.spec);
   for (std::size_t i = 0; i < model.rotor.nodes.size(); ++i) {
     const RotorNode& node = model.rotor.nodes[i];
     const bool dflt = marked.count(static_cast<int>(i)) > 0;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -229,5 +230,9 @@ struct CaseSpec {
 
 // Name of node i for messages: its name, or "node N" (1-based).
 std::string node_label(const RotorSpec& rotor, int node);
+
+// Nodes whose displacements a run-up records by default (transient/recorder.h): the named
+// ones and those that carry a bearing, a disk or an unbalance.
+std::set<int> recorded_nodes(const CaseSpec& spec);
 
 }  // namespace whirl

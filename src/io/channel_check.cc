@@ -24,13 +24,7 @@ struct Channels {
 Channels case_channels(const CaseSpec& spec) {
   Channels c{{"time", "speed"}, {"time", "speed"}};
   const RotorSpec& rotor = spec.rotor;
-  std::set<int> marked;
-  for (std::size_t i = 0; i < rotor.nodes.size(); ++i) {
-    if (!rotor.nodes[i].name.empty()) marked.insert(static_cast<int>(i));
-  }
-  for (const auto& b : spec.bearings) marked.insert(b.node);
-  for (const auto& d : rotor.disks) marked.insert(d.node);
-  for (const auto& u : rotor.unbalance) marked.insert(u.node);
+  const std::set<int> marked = recorded_nodes(spec);
   for (std::size_t i = 0; i < rotor.nodes.size(); ++i) {
     const std::string label = node_label(rotor, static_cast<int>(i));
     for (const char* axis : {".y", ".z"}) {
