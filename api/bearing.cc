@@ -72,7 +72,8 @@ BearingSweep bearing(const Case& c, const BearingRequest& request) {
   options.speeds_hz = request.speeds_hz;
   options.load = request.load_n;
   if (spec.rotor.gravity.norm() > 0) options.load_direction = spec.rotor.gravity.normalized();
-  data->result = numerical_errors_named("bearing equilibrium", [&] { return analyze_bearing(*data->film, options); });
+  data->result = numerical_errors_named(fmt::format("bearing {} equilibrium", selected.name),
+                                        [&] { return analyze_bearing(*data->film, options); });
   for (const BearingPoint& p : data->result.points) data->points.push_back(point_value(p));
   return BearingSweep(std::move(data));
 }

@@ -68,7 +68,9 @@ int main(int argc, char** argv) {
   } catch (const whirl::SteadyStateError& e) {
     return numerical_failure(e);
   } catch (const whirl::NumericalError& e) {
-    return numerical_failure(e);
+    // The analysis it ended first, e.g. "whirl: numerical failure in bearing left equilibrium: ...".
+    fmt::print(stderr, "whirl: numerical failure in {}: {}\n", e.where(), e.what());
+    return kNumericalFailure;
   } catch (const NumericalFailure& e) {
     return numerical_failure(e);
   } catch (const std::invalid_argument& e) {
