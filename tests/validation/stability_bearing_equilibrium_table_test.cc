@@ -120,8 +120,9 @@ void check(const BearingSize& size, CavitationKind law, const char* law_name, in
               << c.row.attitude_deg << "), residual "
               << p.force_residual << ", " << p.iterations << " iterations\n";
     EXPECT_NEAR(p.eccentricity_ratio, c.row.eps, kEccentricityTolerance) << where;
-    if (c.row.attitude_deg > 0.0 && (c.row.eps >= 0.4 || !c.published))
+    if (c.row.attitude_deg > 0.0 && (c.row.eps >= 0.4 || !c.published)) {
       EXPECT_NEAR(p.attitude_angle_deg, c.row.attitude_deg, kAttitudeToleranceDeg) << where;
+    }
   }
 }
 
