@@ -3,7 +3,8 @@
 // law; and force + the finite-difference Jacobian that Bearing::coefficients takes of one
 // film (positions and velocities, central differences: 1 + 2 x 4 = 9 solves) at 48x12.
 //
-// Problem: plain film, L/D = 0.56, c/R = 1e-3, eps = 0.6, journal at 1000 rad/s.
+// Problem: plain film, L/D = 0.56, c/R = 1e-3, eps = 0.6, journal at 1000 rad/s (the oil
+// whip's film of BM_ReynoldsWhipSolve is described there).
 // warm: consecutive solves at positions about 1e-3 c apart in random directions (as the
 // iterates of a time step), on one workspace; 64 of them in a fixed order, so that the
 // start field's fit through the last three solutions (field_history.h) gets no free answer
@@ -100,6 +101,47 @@ void solve_args(benchmark::internal::Benchmark* b) {
   }
 }
 BENCHMARK(BM_ReynoldsSolve)->Apply(solve_args)->Unit(benchmark::kMicrosecond);
+
+// The run-up's hard case (issue 19): the Laval rotor's film (R 9 mm, L 10 mm, c = 3.58e-3 R)
+// in the oil whip, gap grid, smooth cavitation, at eps 0.99 whirling at 0.45 of the shaft's
+// 6000 rad/s (the squeeze nearly cancels the wedge); warm solves 0.75e-3 c apart in random
+// directions as above. Args: grid index (1: 48x12, 3: 96x24), solver (0 PSOR, 1 KLU).
+void BM_ReynoldsWhipSolve(benchmark::State& st) {
+  const int grid = static_cast<int>(st.range(0));
+  const auto solver = st.range(1) == 0 ? ReynoldsSolverKind::kPsor : ReynoldsSolverKind::kKlu;
+  FilmSpec s = bench_film(grid, CavitationKind::kSmooth);
+  s.length = 0.010;
+  s.clearance = 3.58e-3 * s.radius;
+  s.phi_grid = PhiGridKind::kGap;
+  auto film = make_reynolds_film(s, {.solver = solver});
+  std::mt19937 random(12345);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
+  std::vector<FilmKinematics> k;
+  for (int i = 0; i < 64; ++i) {
+    const double a = angle(random);
+    FilmKinematics ki;
+    ki.omega_inner = 6000.0;
+    ki.eccentricity = s.clearance * (0.99 * Eigen::Vector2d(std::cos(-1.0), std::sin(-1.0)) +
+                                     0.75e-3 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    ki.eccentricity_rate = 0.45 * ki.omega_inner * Eigen::Vector2d(-ki.eccentricity.y(), ki.eccentricity.x());
+    k.push_back(ki);
+  }
+  auto ws = film->make_workspace();
+  film->compute(k.back(), *ws);
+  long n = 0;
+  double iterations = 0.0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(film->compute(k[n % k.size()], *ws));
+    iterations += reynolds_solve_stats(*ws).iterations;
+    ++n;
+  }
+  st.counters["iterations"] = iterations / std::max(n, 1L);
+  st.SetLabel(std::to_string(kGrids[grid][0]) + "x" + std::to_string(kGrids[grid][1]) +
+              (solver == ReynoldsSolverKind::kPsor ? " psor" : " klu") + " smooth gap eps 0.99 warm");
+}
+BENCHMARK(BM_ReynoldsWhipSolve)
+    ->ArgsProduct({{1, 3}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 // Force and the central-difference Jacobian with respect to the eccentricity (2) and its
 // rate (2), with the steps and in the order of Bearing::coefficients (bearing.cc: 1e-4 c
