@@ -83,13 +83,6 @@ void ReducedDae::classify_bearings() {
     on_massless_[b] = any;
     in_residual_[b] = !(any && all);
   }
-  nested_ring_.assign(num_rings_, false);
-  for (int r = 0; r < num_rings_; ++r) nested_ring_[r] = ring_speed_algebraic(r);
-  for (std::size_t b = 0; b < model_.bearings.size(); ++b)
-    if (model_.bearings[b].ring >= 0 && on_massless_[b]) nested_ring_[model_.bearings[b].ring] = false;
-  residual_bearings_ = in_residual_;
-  for (std::size_t b = 0; b < model_.bearings.size(); ++b)
-    if (model_.bearings[b].ring >= 0 && nested_ring_[model_.bearings[b].ring]) residual_bearings_[b] = false;
 }
 
 Eigen::VectorXd ReducedDae::differential_id() const {
@@ -100,9 +93,7 @@ Eigen::VectorXd ReducedDae::differential_id() const {
   return id;
 }
 
-// An algebraic ring speed has no such cover (a circular ring's angle enters nothing); a
-// nested one is w*(q, v, theta), but left out it doubled the turbocharger's convergence
-// failures (docs/numerics.md, "Run-up: nested ring-speed balance").
+// An algebraic ring speed has no such cover (a circular ring's angle enters nothing).
 bool ReducedDae::error_test_without_algebraic() const {
   if (massless_.empty()) return false;
   for (int r = 0; r < num_rings_; ++r)
@@ -166,7 +157,7 @@ void ReducedDae::residual(double t, const double* y, const double* yp, double* r
   const Map qp(yp + position_index(0), num_free_), vp(yp + velocity_index(0), num_free_);
   Eigen::Map<Eigen::VectorXd> rq(res + position_index(0), num_free_), rv(res + velocity_index(0), num_free_);
   external_loads(t, s);
-  model_.add_bearing_loads(s, workspace_, force_, torque_, residual_bearings_);
+  model_.add_bearing_loads(s, workspace_, force_, torque_, in_residual_);
   rq = qp - v;
   rv = mass_ * vp + damping_ * v + s.shaft_speed * (gyroscopic_ * v) + stiffness_ * q;
   for (int k = 0; k < num_free_; ++k) rv(k) -= force_(free_dofs_[k]);

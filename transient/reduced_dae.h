@@ -1,8 +1,7 @@
 // ReducedDae: the run-up DAE of runup.h over the free DOFs (supports eliminated). The
 // layout of y = [q, v, ring speeds, ring angles], the reduced structural matrices, which
 // DOFs are massless and which bearings act on them, packing, and the residual of every row
-// but the massless velocities' (those come from MasslessBalance, massless_balance.h) and
-// the nested ring speeds' and their bearings' loads (RingSpeedBalance, ring_speed_balance.h).
+// but the massless velocities' (those come from MasslessBalance, massless_balance.h).
 // Private to transient/.
 #pragma once
 
@@ -55,9 +54,6 @@ class ReducedDae {
   bool only_massless(std::size_t b) const { return !in_residual_[b]; }
 
   bool ring_speed_algebraic(int r) const { return !(model_.ring_inertia(r) > 0.0); }
-  // Whether ring r's speed is solved by RingSpeedBalance: algebraic, its bearing on no
-  // massless DOF (whose balance evaluates that bearing at IDA's ring speed).
-  bool ring_speed_nested(int r) const { return nested_ring_[r]; }
   // 1 for differential components, 0 for algebraic ones (massless DOFs' velocities, ring
   // speeds without inertia).
   Eigen::VectorXd differential_id() const;
@@ -82,8 +78,7 @@ class ReducedDae {
   // balance).
   void add_massless_bearing_loads(const ModelState& s, Eigen::VectorXd& f, Eigen::VectorXd& torque);
   // Every row of runup.h's DAE at (t, y, y'); the massless velocities' rows are left as the
-  // DAE writes them (with M_Z = 0), for the caller to replace, and so are the nested ring
-  // speeds' and angles' rows and their bearings' loads. Throws
+  // DAE writes them (with M_Z = 0), for the caller to replace. Throws
   // RecoverableStepError for a non-finite trial state.
   void residual(double t, const double* y, const double* yp, double* res);
   // Which bearing's film is closed at this state (the first that throws), for messages.
@@ -107,8 +102,6 @@ class ReducedDae {
   // Per bearing: acts on a massless DOF; loads the residual (not only massless DOFs, whose
   // rows are replaced).
   std::vector<bool> on_massless_, in_residual_;
-  std::vector<bool> nested_ring_;         // per ring: ring_speed_nested()
-  std::vector<bool> residual_bearings_;   // per bearing: in_residual_ and not a nested ring's
 };
 
 }  // namespace whirl

@@ -221,9 +221,6 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
   statistics.massless_iterations = problem.massless_statistics().iterations;
   statistics.massless_balances = problem.massless_statistics().balances;
   statistics.massless_jacobians = problem.massless_statistics().jacobians;
-  statistics.ring_balances = problem.ring_statistics().solves;
-  statistics.ring_evaluations = problem.ring_statistics().evaluations;
-  statistics.ring_failures = problem.ring_statistics().failures;
   statistics.velocity_tolerance_frequency = problem.velocity_tolerance_frequency();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

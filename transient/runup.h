@@ -79,9 +79,6 @@ struct RunupStatistics {
   long massless_iterations = 0;  // Newton steps of the massless DOFs' force balance
   long massless_balances = 0;    // its evaluations (each evaluates the bearings on them once)
   long massless_jacobians = 0;   // its difference Jacobians (a few balances each)
-  long ring_balances = 0;        // nested torque balances of rings without inertia
-  long ring_evaluations = 0;     // their bearing evaluations (one or two per balance)
-  long ring_failures = 0;        // their balances without a solution (IDA retreats)
   // omega_v of the velocity tolerances (runup_tolerances.h): max(top shaft speed,
   // highest natural frequency of the undamped structure with the massless DOFs condensed,
   // without RunupOptions::massless_mass), rad/s; the non-film DOFs' velocity tolerance is

@@ -3,7 +3,6 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -13,8 +12,8 @@
 namespace whirl {
 namespace {
 
-// The structural parts: constant (K, D, -1 of q' - v and of theta' - w but for nested rings),
-// times cj (I, M, J_R) and times Omega (G).
+// The structural parts: constant (K, D, -1 of q' - v and theta' - w), times cj (I, M,
+// J_R) and times Omega (G).
 struct StructuralParts {
   Triplets constant, mass_like, gyroscopic;
 };
@@ -32,8 +31,7 @@ StructuralParts structural_parts(const ReducedDae& dae) {
   for (int r = 0; r < dae.num_rings(); ++r) {
     s.mass_like.emplace_back(dae.ring_speed_index(r), dae.ring_speed_index(r), dae.model().ring_inertia(r));
     s.mass_like.emplace_back(dae.ring_angle_index(r), dae.ring_angle_index(r), 1.0);
-    // A nested ring's angle row is theta' - w*: its bearing block (eliminate_ring_speed).
-    if (!dae.ring_speed_nested(r)) s.constant.emplace_back(dae.ring_angle_index(r), dae.ring_speed_index(r), -1.0);
+    s.constant.emplace_back(dae.ring_angle_index(r), dae.ring_speed_index(r), -1.0);
   }
   return s;
 }
@@ -50,54 +48,14 @@ std::vector<double> on_pattern(const Triplets& part, const Triplets& all, const 
   return std::vector<double>(m.valuePtr(), m.valuePtr() + m.nonZeros());
 }
 
-// A nested ring's speed row w - w*(x), its angle row theta' - w*(x) and its bearing's loads
-// F(x, w*(x)) (x: the other inputs): with T(x, w*) = 0, dw*/dx = -T_x / T_w, so the torque
-// row divided by its w entry is d(w - w*)/dx, the angle row the same without the w entry,
-// and the loads' rows lose their w column to it (one elimination step).
-void eliminate_ring_speed(BearingCoefficients& c, const BearingPlacement& p, double shaft_speed) {
-  const int o = static_cast<int>(c.ring_speed.size()) - 1;
-  const double pivot = c.ring_speed(o);
-  if (!(pivot != 0.0) || !std::isfinite(pivot))
-    throw RecoverableStepError(fmt::format("bearing '{}': ring torque independent of the ring speed at {:.6g} rad/s",
-                                           p.bearing->name(), shaft_speed));
-  const bool angle = c.ring_angle.size() > 0;
-  c.stiffness.row(o) /= pivot;
-  c.damping.row(o) /= pivot;
-  if (angle) c.ring_angle(o) /= pivot;
-  c.ring_speed(o) = 1.0;
-  for (int a = 0; a < o; ++a) {
-    const double f = c.ring_speed(a);
-    c.stiffness.row(a) -= f * c.stiffness.row(o);
-    c.damping.row(a) -= f * c.damping.row(o);
-    if (angle) c.ring_angle(a) -= f * c.ring_angle(o);
-    c.ring_speed(a) = 0.0;
-  }
-  c.stiffness.conservativeResize(o + 2, Eigen::NoChange);
-  c.damping.conservativeResize(o + 2, Eigen::NoChange);
-  c.ring_speed.conservativeResize(o + 2);
-  c.stiffness.row(o + 1) = c.stiffness.row(o);
-  c.damping.row(o + 1) = c.damping.row(o);
-  c.ring_speed(o + 1) = 0.0;
-  if (angle) {
-    c.ring_angle.conservativeResize(o + 2);
-    c.ring_angle(o + 1) = c.ring_angle(o);
-  }
-}
-
 }  // namespace
 
-int RunupJacobian::num_outputs(const BearingPlacement& p) const {
-  const bool nested = p.ring >= 0 && dae_.ring_speed_nested(p.ring);
-  return static_cast<int>(p.dofs.size()) + (p.ring >= 0 ? 1 : 0) + (nested ? 1 : 0);
-}
-
 int RunupJacobian::output_row(const BearingPlacement& p, int output) const {
-  const int n = static_cast<int>(p.dofs.size());
-  if (output < n) {
+  if (output < static_cast<int>(p.dofs.size())) {
     const int k = dae_.free_index(p.dofs[output]);
     return k < 0 ? -1 : dae_.velocity_index(k);
   }
-  return output == n ? dae_.ring_speed_index(p.ring) : dae_.ring_angle_index(p.ring);
+  return dae_.ring_speed_index(p.ring);
 }
 
 // Bearing blocks: rows of the local outputs, columns of the local inputs. Massless rows
@@ -108,7 +66,8 @@ RunupJacobian::RunupJacobian(const ReducedDae& dae) : dae_(dae) {
   const StructuralParts parts = structural_parts(dae);
   Triplets all;
   for (const BearingPlacement& p : dae.model().bearings) {
-    for (int a = 0; a < num_outputs(p); ++a) {
+    const int outs = static_cast<int>(p.dofs.size()) + (p.ring >= 0 ? 1 : 0);
+    for (int a = 0; a < outs; ++a) {
       const int row = output_row(p, a);
       if (row < 0) continue;
       for (int dof : p.dofs) {
@@ -142,7 +101,6 @@ RunupJacobian::RunupJacobian(const ReducedDae& dae) : dae_(dae) {
   mass_like_ = on_pattern(parts.mass_like, all, pattern_);
   gyroscopic_ = on_pattern(parts.gyroscopic, all, pattern_);
   values_.assign(pattern_.nonZeros(), 0.0);
-  ring_torque_slope_.assign(dae.num_rings(), 0.0);
   locate_bearing_blocks();
   locate_massless_entries();
 }
@@ -162,7 +120,7 @@ void RunupJacobian::locate_bearing_blocks() {
   for (const BearingPlacement& p : dae_.model().bearings) {
     BearingBlock blk;
     blk.inputs = static_cast<int>(p.dofs.size());
-    blk.outputs = num_outputs(p);
+    blk.outputs = blk.inputs + (p.ring >= 0 ? 1 : 0);
     const bool ring_angle = p.ring >= 0 && p.bearing->loads_depend_on_ring_angle();
     for (int a = 0; a < blk.outputs; ++a) {
       const int row = output_row(p, a);
@@ -194,11 +152,7 @@ void RunupJacobian::assemble(double cj, const ModelState& s, ModelWorkspace& ws)
     // half its film solves); a journal's massless velocities near the wall (eps ~ 0.98, whirl
     // cycles) need the central ones for IDA's corrector to converge (docs/numerics.md).
     const Differences differences = bp.bearing->has_ring() ? Differences::kForward : Differences::kCentral;
-    BearingCoefficients c = bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], differences);
-    if (bp.ring >= 0 && dae_.ring_speed_nested(bp.ring)) {
-      ring_torque_slope_[bp.ring] = -c.ring_speed(c.ring_speed.size() - 1);
-      eliminate_ring_speed(c, bp, s.shaft_speed);
-    }
+    const BearingCoefficients c = bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], differences);
     const BearingBlock& blk = blocks_[b];
     for (int a = 0; a < blk.outputs; ++a) {
       for (int j = 0; j < blk.inputs; ++j) {

@@ -1,10 +1,8 @@
 // RunupJacobian: the sparsity pattern and values of the run-up's iteration matrix
 // dF/dy + cj dF/dy' over ReducedDae's layout: the structural part A0 + cj A1 + Omega A2,
 // each bearing's coefficients on its own DOFs, ring speed and (when its loads depend on
-// it) ring angle, the massless rows premultiplied by the inverse of their velocity
-// block (implicit function theorem on their force balance), and the nested ring speeds'
-// and angles' rows w - w* and theta' - w*, w* eliminated from their bearings' loads (the
-// same theorem on the torque balance). Private to transient/.
+// it) ring angle, and the massless rows premultiplied by the inverse of their velocity
+// block (implicit function theorem on their force balance). Private to transient/.
 #pragma once
 
 #include <vector>
@@ -19,19 +17,14 @@ class RunupJacobian {
 
   const SparseMatrix& pattern() const { return pattern_; }
   const std::vector<double>& values() const { return values_; }  // on pattern(), CSC order
-  // The structural part and the bearings' coefficients at s (ws: their workspaces), at a
-  // nested ring's w* (RingSpeedBalance). Throws RecoverableStepError when a nested
-  // ring's torque does not depend on its speed.
+  // The structural part and the bearings' coefficients at s (ws: their workspaces).
   void assemble(double cj, const ModelState& s, ModelWorkspace& ws);
-  // dT/dw of ring r at the last assemble() (N m s).
-  double ring_torque_slope(int r) const { return ring_torque_slope_[r]; }
   // The massless rows d(v_Z - v*_Z) = A^-1 dg, A = dg/dv_Z from the assembled rows dg/dy.
   // Throws RecoverableStepError when A is singular (t only for the message).
   void condense_massless(double t);
 
  private:
-  // Forces, the ring-speed row and a nested ring's angle row.
-  static constexpr int kMaxOutputs = kMaxBearingPositions + 2;
+  static constexpr int kMaxOutputs = kMaxBearingPositions + 1;
   // Positions in values() of one bearing's local block (-1: fixed DOF, or a ring angle
   // its loads do not depend on).
   struct BearingBlock {
@@ -42,7 +35,6 @@ class RunupJacobian {
     long ring_angle[kMaxOutputs];
   };
 
-  int num_outputs(const BearingPlacement& p) const;
   int output_row(const BearingPlacement& p, int output) const;
   long position(int row, int col) const;
   void locate_bearing_blocks();
@@ -57,7 +49,6 @@ class RunupJacobian {
   // (row-major over massless DOF and column), and of each v_Z among the columns.
   std::vector<int> massless_columns_, massless_velocity_column_;
   std::vector<long> massless_entries_;
-  std::vector<double> ring_torque_slope_;
 };
 
 }  // namespace whirl

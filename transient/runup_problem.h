@@ -1,7 +1,6 @@
 // RunupProblem: the residual and iteration matrix of the run-up DAE (runup.h) that the
 // SUNDIALS callbacks evaluate: ReducedDae's rows, the massless velocities' rows
-// v_Z - v*_Z from MasslessBalance, the nested ring speeds' rows w - w* and their bearings'
-// loads at w* from RingSpeedBalance, and RunupJacobian. One per run; holds the workspaces
+// v_Z - v*_Z from MasslessBalance, and RunupJacobian. One per run; holds the workspaces
 // that change during the solve. Private to transient/.
 #pragma once
 
@@ -11,7 +10,6 @@
 #include "transient/massless_balance.h"
 #include "transient/recorder.h"
 #include "transient/reduced_dae.h"
-#include "transient/ring_speed_balance.h"
 #include "transient/runup_jacobian.h"
 #include "transient/runup_tolerances.h"
 
@@ -43,17 +41,11 @@ class RunupProblem {
 
   KnownBearingForces balanced_forces(double t, const double* y) { return massless_.balanced_forces(t, y); }
   const MasslessStatistics& massless_statistics() const { return massless_.statistics(); }
-  const RingBalanceStatistics& ring_statistics() const { return rings_.statistics(); }
 
  private:
-  // The nested rings' w* at dae_.state() (set by state_at), rows w - w* and theta' - w*
-  // and their bearings' loads into res.
-  void add_nested_rings(double t, const double* y, const double* yp, double* res);
-
   ReducedDae dae_;
   RunupTolerances tolerances_;
   MasslessBalance massless_;
-  RingSpeedBalance rings_;
   RunupJacobian jacobian_;
 };
 

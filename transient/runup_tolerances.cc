@@ -60,7 +60,7 @@ Eigen::VectorXd RunupTolerances::absolute(const ReducedDae& dae) const {
   Eigen::VectorXd a(dae.size());
   a.segment(dae.position_index(0), nf) = position_;
   a.segment(dae.velocity_index(0), nf) = velocity_;
-  a.segment(dae.ring_speed_index(0), nr).setConstant(ring_speed());
+  a.segment(dae.ring_speed_index(0), nr).setConstant(rtol_ * omega_ref_);
   a.segment(dae.ring_angle_index(0), nr).setConstant(rtol_ * omega_ref_ * 1.0);
   return a;
 }

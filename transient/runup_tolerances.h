@@ -20,8 +20,6 @@ class RunupTolerances {
   RunupTolerances(const ReducedDae& dae, double atol, double rtol, double omega_ref);
 
   double rtol() const { return rtol_; }
-  // The ring speeds' absolute tolerance rtol omega_ref, rad/s (the nested balance's scale).
-  double ring_speed() const { return rtol_ * omega_ref_; }
   // Absolute tolerances per free DOF.
   const Eigen::VectorXd& position() const { return position_; }
   const Eigen::VectorXd& velocity() const { return velocity_; }
