@@ -99,7 +99,12 @@ nlohmann::json cycles_json(const CyclesResult& r) {
   nlohmann::json eq = nlohmann::json::array();
   for (std::size_t k = 0; k < r.campbell.speeds_hz.size(); ++k) {
     const std::optional<bool> stable = equilibrium_stable(r.campbell, k);
-    eq.push_back({{"speed_hz", r.campbell.speeds_hz[k]}, {"stable", stable ? nlohmann::json(*stable) : nlohmann::json(nullptr)}});
+    nlohmann::json eps = nlohmann::json::object();
+    if (k < r.equilibrium_eps.size())
+      for (const FilmEccentricity& e : r.equilibrium_eps[k]) eps[e.film] = number(e.value);
+    eq.push_back({{"speed_hz", r.campbell.speeds_hz[k]},
+                  {"stable", stable ? nlohmann::json(*stable) : nlohmann::json(nullptr)},
+                  {"eps", eps}});
   }
   j["equilibrium"] = eq;
   j["interrupted"] = r.interrupted;

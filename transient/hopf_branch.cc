@@ -63,7 +63,8 @@ int amplitude_dof(const RotorCycleFlow& flow, const Model& model, const Critical
   return best;
 }
 
-// Type, branch start and fold from the orbits' speeds against their amplitudes.
+// Type and branch start from the orbits' speeds against their amplitudes (s = s0 + k A^2
+// through the two smallest).
 void classify(HopfPoint& h, const std::vector<double>& amplitudes) {
   const std::vector<WhirlCycle>& b = h.branch;
   if (b.size() < 2) {
@@ -74,17 +75,25 @@ void classify(HopfPoint& h, const std::vector<double>& amplitudes) {
   const double k = (b[1].speed_hz - b[0].speed_hz) / (a2 - a1);
   h.branch_speed_hz = b[0].speed_hz - k * a1;
   h.type = k > 0.0 ? "supercritical" : "subcritical";
-  if (k > 0.0) return;
-  for (std::size_t j = 1; j + 1 < b.size(); ++j) {
-    if (!(b[j].speed_hz <= b[j - 1].speed_hz && b[j].speed_hz < b[j + 1].speed_hz)) continue;
-    // Vertex of the parabola s(A) through the three orbits around the turning point.
-    const double x0 = amplitudes[j - 1], x1 = amplitudes[j], x2 = amplitudes[j + 1];
-    const double y0 = b[j - 1].speed_hz, y1 = b[j].speed_hz, y2 = b[j + 1].speed_hz;
-    const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1), c2 = (d12 - d01) / (x2 - x0);
-    const double c1 = d01 - c2 * (x0 + x1), xv = -c1 / (2.0 * c2);
-    h.fold_speed_hz = y0 + (xv - x0) * (d01 + c2 * (xv - x1));
-    return;
-  }
+}
+
+// The first interior orbit where the branch's speed stops falling and rises again: the
+// subcritical branch's turning point (none: -1).
+int turning_orbit(const std::vector<WhirlCycle>& b) {
+  for (std::size_t j = 1; j + 1 < b.size(); ++j)
+    if (b[j].speed_hz <= b[j - 1].speed_hz && b[j].speed_hz < b[j + 1].speed_hz) return static_cast<int>(j);
+  return -1;
+}
+
+// The fold: the vertex of the parabola s(A) through the three orbits around the turn.
+std::optional<double> fold_speed(const std::vector<WhirlCycle>& b, const std::vector<double>& amplitudes) {
+  const int j = turning_orbit(b);
+  if (j < 0) return std::nullopt;
+  const double x0 = amplitudes[j - 1], x1 = amplitudes[j], x2 = amplitudes[j + 1];
+  const double y0 = b[j - 1].speed_hz, y1 = b[j].speed_hz, y2 = b[j + 1].speed_hz;
+  const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1), c2 = (d12 - d01) / (x2 - x0);
+  const double c1 = d01 - c2 * (x0 + x1), xv = -c1 / (2.0 * c2);
+  return y0 + (xv - x0) * (d01 + c2 * (xv - x1));
 }
 
 // The start of the orbit at `amplitude`: the secant through the last two orbits, else the
@@ -110,6 +119,55 @@ BranchGuess branch_guess(const RotorCycleFlow& flow, const Model& model, const C
   return g;
 }
 
+// One orbit of the branch at `amplitude` (m at the amplitude DOF, above its equilibrium)
+// from guess g: converged, or why not (an interrupted shooting is failed, too).
+struct BranchSetting {
+  RotorCycleFlow& flow;
+  const CriticalMode& mode;
+  int dof, phase, position;
+};
+
+WhirlCycle branch_orbit(const BranchSetting& b, double amplitude, const BranchGuess& g, const CycleOptions& options) {
+  WhirlCycle c;
+  try {
+    b.flow.set_parameter(g.parameter);
+    const ShootingSpec spec{{{b.phase, 0.0}, {b.position, b.mode.equilibrium.q(b.dof) + amplitude}}, true};
+    const PeriodicOrbit orbit = shoot_periodic_orbit(b.flow, g.x0, g.period, spec, options.shooting);
+    if (orbit.status == ShootingStatus::kConverged) {
+      b.flow.set_parameter(orbit.parameter);
+      return cycle_from_orbit(b.flow, orbit, b.phase, options);
+    }
+    c.message = orbit.message;
+  } catch (const FlowError& e) {
+    c.message = e.what();
+  }
+  return c;
+}
+
+double largest_eps(const WhirlCycle& c) {
+  double eps = 0.0;
+  for (const FilmEccentricity& e : c.max_eps) eps = std::max(eps, e.value);
+  return eps;
+}
+
+// Orbits halfway (in amplitude) on either side of the turning point, `rounds` times, each from
+// its nearer neighbour: the parabola through the three around the turn then spans a quarter
+// of the amplitude step per round fewer, and its vertex (the fold) is that much closer.
+void refine_turn(const BranchSetting& b, HopfPoint& h, std::vector<double>& amplitudes, const CycleOptions& options) {
+  for (int round = 0; round < options.fold_refinements; ++round) {
+    const int j = turning_orbit(h.branch);
+    if (j < 0) return;
+    for (const int side : {j + 1, j}) {  // the upper half first: its index is unchanged by the other
+      const double amplitude = 0.5 * (amplitudes[side - 1] + amplitudes[side]);
+      const WhirlCycle& near = h.branch[side];
+      WhirlCycle c = branch_orbit(b, amplitude, {near.x0, near.period_s, near.speed_hz}, options);
+      if (c.status != CycleStatus::kConverged) return;  // the coarser fold stands
+      h.branch.insert(h.branch.begin() + side, std::move(c));
+      amplitudes.insert(amplitudes.begin() + side, amplitude);
+    }
+  }
+}
+
 }  // namespace
 
 HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const CycleOptions& options) {
@@ -124,7 +182,7 @@ HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const Cy
     h.message = "no DOF with mass to hold the phase condition";
     return h;
   }
-  const int phase = flow.velocity_component(dof), position = flow.position_component(dof);
+  const BranchSetting setting{flow, mode, dof, flow.velocity_component(dof), flow.position_component(dof)};
   std::vector<double> amplitudes;
   double growth = options.branch_growth;
   for (int j = 0; j < options.branch_points && !(options.stop && options.stop->load());) {
@@ -132,41 +190,30 @@ HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const Cy
     const double amplitude = amplitudes.empty() ? options.branch_first_amplitude * flow.clearance() : amplitudes.back() * growth;
     BranchGuess g = branch_guess(flow, model, mode, dof, amplitude, amplitudes, h.branch);
     g.parameter = g.parameter > 0.0 ? g.parameter : onset.speed_hz;
-    std::string failure;
-    try {
-      flow.set_parameter(g.parameter);
-      const ShootingSpec spec{{{phase, 0.0}, {position, mode.equilibrium.q(dof) + amplitude}}, true};
-      const PeriodicOrbit orbit = shoot_periodic_orbit(flow, g.x0, g.period, spec, options.shooting);
-      if (orbit.status == ShootingStatus::kConverged) {
-        flow.set_parameter(orbit.parameter);
-        WhirlCycle c = cycle_from_orbit(flow, orbit, phase, options);
-        if (c.status == CycleStatus::kConverged) {
-          h.branch.push_back(std::move(c));
-          amplitudes.push_back(amplitude);
-          ++j;
-          double eps = 0.0;
-          for (const FilmEccentricity& e : h.branch.back().max_eps) eps = std::max(eps, e.value);
-          if (eps > options.branch_max_eps) break;
-          continue;
-        }
-        failure = c.message;
-      } else if (orbit.status == ShootingStatus::kInterrupted) {
-        h.message = "the branch was interrupted";
-        break;
-      } else {
-        failure = orbit.message;
-      }
-    } catch (const FlowError& e) {
-      failure = e.what();
+    WhirlCycle c = branch_orbit(setting, amplitude, g, options);
+    if (c.status == CycleStatus::kConverged) {
+      h.branch.push_back(std::move(c));
+      amplitudes.push_back(amplitude);
+      ++j;
+      if (largest_eps(h.branch.back()) > options.branch_max_eps) break;
+      continue;
+    }
+    if (options.stop && options.stop->load()) {
+      h.message = "the branch was interrupted";
+      break;
     }
     // A failed orbit: a shorter amplitude step, twice; then the branch ends there.
     if (amplitudes.empty() || growth < std::pow(options.branch_growth, 0.25)) {
-      h.message = fmt::format("the branch ends at amplitude {:.3g} of the clearance: {}", amplitude / flow.clearance(), failure);
+      h.message = fmt::format("the branch ends at amplitude {:.3g} of the clearance: {}", amplitude / flow.clearance(), c.message);
       break;
     }
     growth = std::sqrt(growth);
   }
   classify(h, amplitudes);
+  if (h.type == "subcritical" && !(options.stop && options.stop->load())) {
+    refine_turn(setting, h, amplitudes, options);
+    h.fold_speed_hz = fold_speed(h.branch, amplitudes);
+  }
   return h;
 }
 

@@ -234,10 +234,28 @@ CampbellResult equilibrium_campbell(const Model& model, const CampbellOptions& o
   return run_campbell(factory, options);
 }
 
+// Warm-started from speed to speed as the sweep's were; a speed whose linear analysis failed
+// is skipped, and one whose equilibrium fails here (it solved in the sweep) is left empty.
+std::vector<std::vector<FilmEccentricity>> equilibrium_eccentricities(const Model& model, const CampbellResult& campbell) {
+  OperatingPointOptions op;
+  op.linearize.penalty_stiffness = model.spec.campbell.penalty_stiffness;
+  EquilibriumLinearizer equilibria(model, op);
+  std::vector<std::vector<FilmEccentricity>> out(campbell.speeds_hz.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (!campbell.status[k].ok) continue;
+    try {
+      out[k] = max_eccentricities(model, {equilibria.equilibrium(campbell.speeds_hz[k])});
+    } catch (const std::runtime_error&) {  // EquilibriumError or a film's: no bar there
+    }
+  }
+  return out;
+}
+
 bool stop_requested(const CycleOptions& options) { return options.stop && options.stop->load(); }
 
 // Upwards: from the previous speed's cycle, else from a settle where the equilibrium is
-// unstable. Then downwards from the lowest speed with a cycle, from cycle to cycle.
+// unstable. Then downwards from the lowest speed with a stable cycle, from cycle to cycle:
+// below a subcritical onset that is the large whirl, not the small unstable cycle beside it.
 void sweep_speeds(const Model& model, const CampbellResult& campbell, const CycleOptions& options, CyclesResult& r) {
   const std::vector<double>& speeds = campbell.speeds_hz;
   RotorCycleFlow flow(model, speeds.front(), options.flow);
@@ -255,12 +273,15 @@ void sweep_speeds(const Model& model, const CampbellResult& campbell, const Cycl
     r.cycles.push_back(std::move(c));
   }
   const auto first = std::find_if(r.cycles.begin(), r.cycles.end(),
-                                  [](const WhirlCycle& c) { return c.status == CycleStatus::kConverged; });
+                                  [](const WhirlCycle& c) { return c.status == CycleStatus::kConverged && c.stable; });
   for (auto k = first - r.cycles.begin() - 1; first != r.cycles.end() && k >= 0; --k) {
     if (stop_requested(options)) return void(r.interrupted = true);
     flow.set_parameter(speeds[k]);
     WhirlCycle c = find_cycle(flow, r.cycles[k + 1], false, options);
-    if (c.status != CycleStatus::kConverged) break;
+    if (c.status != CycleStatus::kConverged) {
+      r.cycles[k].message += (r.cycles[k].message.empty() ? "" : "; ") + std::string("downwards ") + c.message;
+      break;
+    }
     r.cycles[k] = std::move(c);
   }
 }
@@ -272,6 +293,7 @@ CyclesResult analyse_cycles(const Model& model, const CampbellOptions& campbell_
     throw std::invalid_argument("cycles: the model must have no unbalance (autonomous_model)");
   CyclesResult r;
   r.campbell = equilibrium_campbell(model, campbell_options);
+  r.equilibrium_eps = equilibrium_eccentricities(model, r.campbell);
   CycleOptions stoppable = options;  // a stop also ends a shooting between its integrations
   if (!stoppable.shooting.stop) stoppable.shooting.stop = options.stop;
   for (const Crossing& c : r.campbell.crossings) {

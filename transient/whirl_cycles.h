@@ -3,7 +3,7 @@
 // their Floquet multipliers, and the Hopf branches from the linear onsets
 // (docs/numerics.md, "Periodic orbits by shooting"):
 // - at each requested speed a cycle from the previous speed's cycle, else from a short settle
-//   from rest; below the lowest speed with a cycle the branch is continued downwards (the
+//   from rest; below the lowest speed with a stable cycle the branch is continued downwards (the
 //   whirl that persists below a subcritical onset);
 // - from each linear onset the branch is followed in amplitude (the speed solved for), from
 //   the critical eigenvector scaled small: its direction gives the Hopf type, its turning
@@ -85,6 +85,9 @@ struct CycleOptions {
   double branch_growth = 1.4;
   int branch_points = 14;
   double branch_max_eps = 0.97;
+  // Rounds of halving the amplitude steps on either side of a subcritical branch's turning
+  // point before its fold is read: each round two more orbits (docs/numerics.md, "Fold").
+  int fold_refinements = 3;
   std::function<void(const CycleProgress&)> progress;
   // Checked between speeds, branch orbits and (by analyse_cycles, through shooting.stop)
   // the shooting's integrations: the cycles converged so far are kept.
@@ -96,6 +99,9 @@ struct CyclesResult {
   std::vector<WhirlCycle> cycles;  // one per requested speed
   std::vector<HopfPoint> hopf;     // one per linear onset (crossing to unstable) in range
   CampbellResult campbell;         // the equilibrium's linear analysis over the speeds
+  // The equilibrium's eccentricity ratio of each film at campbell.speeds_hz (empty where
+  // its analysis failed): where the bifurcation diagram draws its stable/unstable bar.
+  std::vector<std::vector<FilmEccentricity>> equilibrium_eps;
   bool interrupted = false;
 };
 

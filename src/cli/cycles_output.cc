@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -51,7 +52,60 @@ std::vector<std::string> film_names(const CyclesResult& r) {
       for (const FilmEccentricity& e : h.branch.front().max_eps) names.push_back(e.film);
       return names;
     }
+  for (const std::vector<FilmEccentricity>& eq : r.equilibrium_eps)
+    if (!eq.empty()) {
+      std::vector<std::string> names;
+      for (const FilmEccentricity& e : eq) names.push_back(e.film);
+      return names;
+    }
   return {};
+}
+
+// bifurcation_equilibrium.dat: index 0 the speeds where the equilibrium is stable, index 1
+// where unstable, each row the speed and the equilibrium's eps of each film.
+void write_equilibrium(const std::filesystem::path& dir, const CyclesResult& r, const std::vector<std::string>& films) {
+  std::ofstream eq(dir / "bifurcation_equilibrium.dat");
+  eq << "# speed [Hz], the equilibrium's eps of each film:";
+  for (const std::string& name : films) eq << ' ' << name;
+  eq << "; index 0 where the equilibrium is stable, index 1 where unstable\n";
+  for (const bool want_stable : {true, false}) {
+    bool in_run = false;  // one blank line between runs (two would start a new index)
+    for (std::size_t k = 0; k < r.campbell.speeds_hz.size(); ++k) {
+      const bool s = r.campbell.status[k].ok && r.campbell.modal[k].stable();
+      const bool drawn = s == want_stable && k < r.equilibrium_eps.size() && r.equilibrium_eps[k].size() == films.size();
+      if (drawn) {
+        eq << r.campbell.speeds_hz[k];
+        for (const FilmEccentricity& e : r.equilibrium_eps[k]) eq << ' ' << e.value;
+        eq << '\n';
+      } else if (in_run) {
+        eq << '\n';
+      }
+      in_run = drawn;
+    }
+    eq << "\n\n";
+  }
+}
+
+// The gnuplot plot command: per film its cycles (solid stable, dashed unstable), the
+// equilibrium (thick) and, when given, the run-up's envelope (thin, dotted), one colour a film.
+std::string plot_command(const std::vector<std::string>& films, const RunupEnvelope* envelope) {
+  std::string body = "plot ";
+  for (std::size_t f = 0; f < films.size(); ++f)
+    body += fmt::format(
+        "'bifurcation_stable.dat' u 1:{0} w lp lc {1} dt 1 pt 7 ps 0.6 title {2}, "
+        "'bifurcation_unstable.dat' u 1:{0} w lp lc {1} dt 2 pt 6 ps 0.6 notitle, "
+        "'bifurcation_equilibrium.dat' index 0 u 1:{0} w l lc {1} lw 4 dt 1 title {3}, "
+        "'' index 1 u 1:{0} w l lc {1} lw 4 dt 2 notitle, ",
+        f + 2, f + 1, gnuplot_quote(films[f] + " cycles"), gnuplot_quote(films[f] + " equilibrium (thick)"));
+  if (envelope)
+    for (std::size_t f = 0; f < envelope->films.size(); ++f) {
+      const auto same = std::find(films.begin(), films.end(), envelope->films[f]);
+      const std::size_t colour = same != films.end() ? same - films.begin() + 1 : films.size() + f + 1;
+      body += fmt::format("'runup_envelope.dat' u 1:{} w l lc {} lw 1 dt 3 title {}, ", f + 2, colour,
+                          gnuplot_quote(envelope->films[f] + " run-up envelope"));
+    }
+  body.resize(body.size() - 2);  // the last ", "
+  return body + "\n";
 }
 
 void write_csv(const std::filesystem::path& dir, const CyclesResult& r, const std::vector<std::string>& films) {
@@ -83,7 +137,8 @@ void write_csv(const std::filesystem::path& dir, const CyclesResult& r, const st
 
 }  // namespace
 
-void write_cycles_artifacts(const CommandContext& context, const CyclesResult& r, const std::string& case_name) {
+void write_cycles_artifacts(const CommandContext& context, const CyclesResult& r, const std::string& case_name,
+                            const RunupEnvelope* envelope) {
   const auto& dir = context.out();
   const std::vector<std::string> films = film_names(r);
   write_csv(dir, r, films);
@@ -103,31 +158,15 @@ void write_cycles_artifacts(const CommandContext& context, const CyclesResult& r
       for (const WhirlCycle& c : h.branch) points.push_back(&c);
       write_runs(stable, unstable, points);
     }
-    std::ofstream eq(dir / "bifurcation_equilibrium.dat");
-    eq << "# speed [Hz], 0: index 0 the speeds where the equilibrium is stable, index 1 where unstable\n";
-    for (const bool want_stable : {true, false}) {
-      bool in_run = false;  // one blank line between runs (two would start a new index)
-      for (std::size_t k = 0; k < r.campbell.speeds_hz.size(); ++k) {
-        const bool s = r.campbell.status[k].ok && r.campbell.modal[k].stable();
-        if (s == want_stable) eq << r.campbell.speeds_hz[k] << " 0\n";
-        else if (in_run) eq << "\n";
-        in_run = s == want_stable;
-      }
-      eq << "\n\n";
-    }
   }
+  write_equilibrium(dir, r, films);
+  if (envelope) write_runup_envelope(dir, *envelope);
   if (films.empty()) return;
-  std::string body = fmt::format(
-      "set title {}\nset xlabel 'shaft speed [Hz]'\nset ylabel 'max eccentricity ratio of the cycle [-]'\n"
-      "set yrange [0:1.05]\nset key top left\nset grid\nplot ",
-      gnuplot_quote(case_name + ": whirl cycles (no unbalance); solid stable, dashed unstable"));
-  for (std::size_t f = 0; f < films.size(); ++f)
-    body += fmt::format(
-        "'bifurcation_stable.dat' u 1:{0} w lp lc {1} dt 1 pt 7 ps 0.6 title {2}, "
-        "'bifurcation_unstable.dat' u 1:{0} w lp lc {1} dt 2 pt 6 ps 0.6 notitle, ",
-        f + 2, f + 1, gnuplot_quote(films[f] + " cycles"));
-  body += "'bifurcation_equilibrium.dat' index 0 u 1:2 w l lc 'black' lw 3 dt 1 title 'equilibrium stable', "
-          "'' index 1 u 1:2 w l lc 'black' lw 3 dt 2 title 'equilibrium unstable'\n";
+  const std::string body = fmt::format(
+      "set title {}\nset xlabel 'shaft speed [Hz]'\nset ylabel 'max eccentricity ratio [-]'\n"
+      "set yrange [0:1.05]\nset key top left\nset grid\n{}",
+      gnuplot_quote(case_name + ": whirl cycles (no unbalance); solid stable, dashed unstable"),
+      plot_command(films, envelope));
   render_plot(dir, "bifurcation", body);
 }
 

@@ -68,7 +68,7 @@ std::vector<std::string> output_files(const std::string& command) {
     add_plot(f, "verify");
   } else if (command == "cycles") {
     append({"cycles.csv", "hopf_branches.csv", "bifurcation_stable.dat", "bifurcation_unstable.dat",
-            "bifurcation_equilibrium.dat"});
+            "bifurcation_equilibrium.dat", "runup_envelope.dat"});
     add_plot(f, "bifurcation");
   } else if (command == "screen") {
     append({"screen.csv", "screen_designs.jsonl", "screen.lock", "screen_map.dat", "screen_damping.dat"});
