@@ -1,7 +1,9 @@
 // The Hopf type of a rigid rotor in short pi-film bearings on both sides of its boundary in
 // static eccentricity, the fold of the subcritical side and its run-down hysteresis
 // (transient/whirl_cycles.h), checked against what the shooting did not compute: Lund's
-// closed-form onset (tests/support/short_bearing_stability.h), the literature's sides
+// closed-form onset (tests/support/short_bearing_stability.h), the first Lyapunov
+// coefficient of the closed-form forces (tests/support/short_bearing_lyapunov.h), the
+// literature's sides
 // (subcritical at small eps0, supercritical at large: Myers 1984, Hollis & Taylor 1986,
 // Deepak & Noah 1998, Wang & Khonsari 2006), the Floquet multipliers (stability changes at
 // the fold) and a run-down of the same DAE (the whirl persists below the onset down to
@@ -16,6 +18,7 @@
 #include "io/case_reader.h"
 #include "model/model.h"
 #include "support/runup_options.h"
+#include "support/short_bearing_lyapunov.h"
 #include "support/short_bearing_stability.h"
 #include "transient/runup.h"
 #include "transient/whirl_cycles.h"
@@ -62,6 +65,32 @@ TEST(CyclesRigidRotor, HopfTypeOnBothSidesOfTheEccentricityBoundary) {
     EXPECT_NEAR(r.hopf[0].speed_hz, onset, 1e-4 * onset) << mass << " kg";
     EXPECT_EQ(r.hopf[0].type, "supercritical") << mass << " kg: " << r.hopf[0].message;
     EXPECT_FALSE(r.hopf[0].fold_speed_hz.has_value());
+  }
+}
+
+// The boundary of the two types in eps0: where the first Lyapunov coefficient of the
+// closed-form short-bearing journal changes sign (eps0 = 0.141, mass 1.140 kg). whirl's type
+// from the branch direction must agree 5 % of the journal mass (about 5 % of eps0) to
+// either side of it.
+TEST(CyclesRigidRotor, TypeBoundaryIsWhereTheFirstLyapunovCoefficientChangesSign) {
+  const auto l1_at = [](double mass) {
+    test::ShortBearingJournal j;
+    j.mass = mass;
+    j.omega = 2 * std::numbers::pi * lund_onset_hz(mass);
+    return test::first_lyapunov_coefficient(j);
+  };
+  EXPECT_GT(l1_at(0.5), 0.0);   // subcritical at eps0 0.063
+  EXPECT_LT(l1_at(10.0), 0.0);  // supercritical at eps0 0.567
+  const double boundary = test::bisect(l1_at, 0.5, 10.0);
+  const double eps_boundary = test::static_eccentricity(test::ShortBearingGeometry{}, 2 * std::numbers::pi * lund_onset_hz(boundary),
+                                                        boundary * test::kGravity);
+  EXPECT_NEAR(eps_boundary, 0.14, 0.01) << "the closed form moved (docs/numerics.md)";
+  for (const double factor : {0.95, 1.05}) {
+    const double mass = factor * boundary, onset = lund_onset_hz(mass);
+    const CyclesResult r = cycles_near_onset(mass, {0.99 * onset, 1.01 * onset});
+    ASSERT_EQ(r.hopf.size(), 1u) << mass << " kg";
+    EXPECT_EQ(r.hopf[0].type, factor < 1 ? "subcritical" : "supercritical")
+        << mass << " kg, l1 = " << l1_at(mass) << ": " << r.hopf[0].message;
   }
 }
 
