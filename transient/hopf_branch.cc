@@ -160,6 +160,9 @@ void refine_turn(const BranchSetting& b, HopfPoint& h, std::vector<double>& ampl
     for (const int side : {j + 1, j}) {  // the upper half first: its index is unchanged by the other
       const double amplitude = 0.5 * (amplitudes[side - 1] + amplitudes[side]);
       const WhirlCycle& near = h.branch[side];
+      if (options.progress)
+        options.progress({"branch", near.speed_hz, static_cast<int>(h.branch.size()),
+                          options.branch_points + 2 * options.fold_refinements});
       WhirlCycle c = branch_orbit(b, amplitude, {near.x0, near.period_s, near.speed_hz}, options);
       if (c.status != CycleStatus::kConverged) return;  // the coarser fold stands
       h.branch.insert(h.branch.begin() + side, std::move(c));

@@ -86,7 +86,8 @@ struct CycleOptions {
   int branch_points = 14;
   double branch_max_eps = 0.97;
   // Rounds of halving the amplitude steps on either side of a subcritical branch's turning
-  // point before its fold is read: each round two more orbits (docs/numerics.md, "Fold").
+  // point before its fold is read: each round two more orbits (docs/numerics.md, "Periodic
+  // orbits by shooting", fold refinement).
   int fold_refinements = 3;
   std::function<void(const CycleProgress&)> progress;
   // Checked between speeds, branch orbits and (by analyse_cycles, through shooting.stop)
