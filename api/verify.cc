@@ -4,6 +4,7 @@
 
 #include "api/case_requirements.h"
 #include "api/internal.h"
+#include "transient/whirl_cycles.h"
 
 namespace whirl {
 namespace {
@@ -28,6 +29,7 @@ nlohmann::json verify_json(const std::string& name, const VerifyResult& v) {
           {"relative_difference", number_json(v.relative_difference)},
           {"threshold_relative_difference", number_json(v.threshold_relative_difference)},
           {"onset_compared", v.options.onset == VerifyOnset::kGrowth ? "growth" : "threshold"},
+          {"unbalance", v.unbalance},
           {"tolerance", v.options.tolerance},
           {"growth_rates", growth},
           {"growth_difference", number_json(v.growth_difference)},
@@ -59,11 +61,17 @@ VerifyAnalysis verify_of_model(const Model& model, const VerifyRequest& request,
   });
   if (between) between(diagram.data().result);
   const RunupSpec runup = verify_runup_spec(spec.runup);
+  // The linear analysis describes the autonomous system about the static equilibrium; the
+  // run-up verifies that system unless the case keeps the unbalance ([verify] unbalance).
+  std::optional<Model> autonomous;
+  if (!spec.verify.unbalance && !spec.rotor.unbalance.empty()) autonomous = autonomous_model(spec);
+  const Model& runup_model = autonomous ? *autonomous : model;
   auto run = std::make_shared<const RunupRecord::Data>(numerical_errors_named(
-      "verify: run-up", [&] { return runup_of_model(model, request.runup, runup); }));
+      "verify: run-up", [&] { return runup_of_model(runup_model, request.runup, runup); }));
   const RunupAnalysis* analysis = run->analysis ? &*run->analysis : nullptr;
   const VerifyOptions options{spec.verify.onset, spec.verify.tolerance, spec.verify.growth_tolerance};
   VerifyResult v = compare_onsets(diagram.data().result, run->result, analysis, options, runup.perturbation);
+  v.unbalance = spec.verify.unbalance;
   return {std::move(diagram), std::move(run), std::move(v)};
 }
 

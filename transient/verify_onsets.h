@@ -56,6 +56,7 @@ struct VerifyResult {
   bool agree = false;         // both (whatever the status)
   VerifyOptions options;      // the tolerances used
   PerturbationSpec perturbation;  // the run-up's seeding force
+  bool unbalance = false;         // whether the run-up kept the rotor's unbalance
 };
 
 // The run-up verify makes: the case's, with the seeding perturbation on unless the case

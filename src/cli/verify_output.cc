@@ -143,10 +143,11 @@ std::string describe_verify(const std::string& case_name, const VerifyResult& v)
   };
   const auto percent = [](double x) { return std::isnan(x) ? std::string("-") : fmt::format("{:.1f} %", 100 * x); };
   const bool growth = v.options.onset == VerifyOnset::kGrowth;
-  return fmt::format("{}: linear onset {} (whirl {}), run-up growth onset {} (difference {}), threshold onset {} "
+  return fmt::format("{}: linear onset {} (whirl {}), run-up ({}) growth onset {} (difference {}), threshold onset {} "
                      "(whirl {}, difference {}); {} onset compared, tolerance {}; growth rates at {} speeds: "
                      "difference {} (tolerance {}{}): {}",
-                     case_name, show(v.linear_speed_hz), show(v.linear_frequency_hz), show(v.growth_onset_speed_hz),
+                     case_name, show(v.linear_speed_hz), show(v.linear_frequency_hz),
+                     v.unbalance ? "with unbalance" : "without unbalance", show(v.growth_onset_speed_hz),
                      percent(v.relative_difference), show(v.runup_speed_hz), show(v.runup_frequency_hz),
                      percent(v.threshold_relative_difference), growth ? "growth" : "threshold",
                      percent(v.options.tolerance), v.growth_rates.size(), percent(v.growth_difference),

@@ -68,6 +68,7 @@ void read_verify(Section s, VerifySpec& verify) {
       s.quantity_or("tolerance", QuantityKind::kDimensionless, verify.tolerance, kPositive);
   verify.growth_tolerance = s.quantity_or("growth_tolerance", QuantityKind::kDimensionless,
                                           verify.growth_tolerance, kPositive);
+  verify.unbalance = s.boolean("unbalance").value_or(verify.unbalance);
   s.finish();
 }
 

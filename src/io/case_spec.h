@@ -210,6 +210,9 @@ struct VerifySpec {
   // RMS difference of the measured and linear growth rates relative to their RMS.
   double tolerance = 0.05;
   double growth_tolerance = 0.25;
+  // Whether verify's run-up keeps the rotor's unbalance. Off by default: the linear analysis
+  // describes the autonomous system about the static equilibrium (as `whirl cycles`).
+  bool unbalance = false;
 };
 
 struct CaseSpec {

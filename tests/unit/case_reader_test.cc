@@ -125,6 +125,7 @@ threshold = 0.02
 
 [verify]
 tolerance = 0.1
+unbalance = true
 )";
 
 // Example 2: a Timoshenko shaft in two runs with a lumped node merged into a station, a
@@ -319,6 +320,7 @@ TEST(CaseReader, LavalExampleInSI) {
   EXPECT_EQ(c.spectrogram.channel, "disk.y");
   EXPECT_EQ(c.spectrogram.threshold, 0.02);
   EXPECT_EQ(c.verify.tolerance, 0.1);
+  EXPECT_TRUE(c.verify.unbalance);  // default false
 }
 
 TEST(CaseReader, ShaftExampleNodesAndBearings) {

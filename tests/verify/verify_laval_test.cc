@@ -1,10 +1,10 @@
 // `whirl verify` on the paper's Laval rotor (App. A.1): the linear onset of instability and
-// the onset of subsynchronous whirl in the nonlinear run-up agree within [verify].tolerance.
-// The Laval cases compare the threshold-crossing onset without the seed ([verify] onset =
-// "threshold"; README, "Why the run-up onset lags": their seeded growth does not follow
-// Re lambda about the static equilibrium). The shipped cases' run-ups end shortly after the
-// onset region; the Campbell sweep is cut to the same speeds here (23 speeds up to 600 Hz),
-// to keep CI within a few minutes.
+// the lag-free onset of the seeded run-up without the unbalance (the autonomous system the
+// linear analysis describes; README, "Why the run-up onset lags") agree within
+// [verify].tolerance <= 0.05, and here within half of it: room for the numerics to move, not
+// for a wrong coefficient. The shipped cases' run-ups end shortly after the onset region; the
+// Campbell sweep is cut to the same speeds here (23 speeds up to 600 Hz), to keep CI within a
+// few minutes.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -23,19 +23,20 @@ nlohmann::json verify(const std::string& case_name, int* exit_code) {
   return nlohmann::json::parse(run.out);
 }
 
-// The checks both cases share: agreement of the threshold onsets, the keys of the growth
-// comparison present (reported, not judged), no seed.
+// The checks both cases share: the growth onsets compared and agreeing within half the
+// tolerance, the run-up seeded and without the unbalance, the threshold onset reported.
 void expect_agreement(const nlohmann::json& j) {
   EXPECT_TRUE(j["agree"].get<bool>()) << j.dump(2);
-  EXPECT_EQ(j["onset_compared"], "threshold");
+  EXPECT_EQ(j["onset_compared"], "growth");
+  EXPECT_FALSE(j["unbalance"].get<bool>());
+  ASSERT_TRUE(j["perturbation"].is_object());
+  EXPECT_LE(j["tolerance"].get<double>(), 0.05);
   ASSERT_TRUE(j["linear_onset_speed_hz"].is_number());
+  ASSERT_TRUE(j["runup_growth_onset_speed_hz"].is_number());
   ASSERT_TRUE(j["runup_onset_speed_hz"].is_number());
-  EXPECT_LE(j["threshold_relative_difference"].get<double>(), j["tolerance"].get<double>());
-  EXPECT_TRUE(j["growth_rates"].is_array());
-  EXPECT_TRUE(j["perturbation"].is_null());
-  // The run-up onset lags the linear one (growth time during the ramp), never leads it by
-  // more than a spectrogram window's speed change.
-  EXPECT_GT(j["runup_onset_speed_hz"].get<double>(), 0.95 * j["linear_onset_speed_hz"].get<double>());
+  EXPECT_LT(j["relative_difference"].get<double>(), 0.5 * j["tolerance"].get<double>()) << j.dump(2);
+  // The threshold onset lags the linear one by the growth time during the ramp.
+  EXPECT_GT(j["runup_onset_speed_hz"].get<double>(), j["linear_onset_speed_hz"].get<double>());
 }
 
 TEST(VerifyLaval, CircularLinearAndRunupOnsetsAgree) {
@@ -51,7 +52,7 @@ TEST(VerifyLaval, CircularLinearAndRunupOnsetsAgree) {
 // The paper (Sec. 3.1, Fig. 7b) finds no self-excited motion with three lobes of 10 %; with
 // App. A.1's parameters whirl's films find that the lobes raise the onset and do not remove
 // it (decided, README "Reproducing the paper"). Asserted: both analyses agree on the 3-lobe
-// case too, and the lobes raise both onsets by more than 10 %.
+// case too, and the lobes raise the linear and the lag-free run-up onset by more than 10 %.
 TEST(VerifyLaval, ThreeLobeOnsetsAgreeAndLieAboveTheCircularOnset) {
   int code = -1;
   const auto lobed = verify("laval_3lobe.toml", &code);
@@ -62,7 +63,7 @@ TEST(VerifyLaval, ThreeLobeOnsetsAgreeAndLieAboveTheCircularOnset) {
   ASSERT_EQ(circular.exit_code, 0) << circular.err;
   const double circular_onset = nlohmann::json::parse(circular.out)["onset"]["speed_hz"].get<double>();
   EXPECT_GT(lobed["linear_onset_speed_hz"].get<double>(), 1.1 * circular_onset);
-  EXPECT_GT(lobed["runup_onset_speed_hz"].get<double>(), 1.1 * circular_onset);
+  EXPECT_GT(lobed["runup_growth_onset_speed_hz"].get<double>(), 1.1 * circular_onset);
 }
 
 }  // namespace

@@ -1,10 +1,9 @@
-// The seeded run-up's whirl onset of the Laval rotor (cases/laval_circular.toml with the
-// closed-form short films, for CI time, and the seeding
-// perturbation switched on) does not move with the numerics: within 1 % for IDA's rtol from
-// 3e-7 to 3e-6 and the massless journals' nested force balance solved to 0.01 to 0.3 of
-// IDA's tolerance (issue 17). Without the seed the three-lobe onset moved by 2.8 % over the
-// balance tolerances (README, "Why the run-up onset lags"). The Laval cases compare the
-// threshold onset (their [verify]), so that is the onset checked here.
+// The lag-free onset of verify's run-up of the Laval rotor (cases/laval_circular.toml with the
+// closed-form short films, for CI time: seeded, without the unbalance) does not move with the
+// numerics: within 1 % for IDA's rtol from 3e-7 to 3e-6 and the massless journals' nested
+// force balance solved to 0.01 to 0.3 of IDA's tolerance (issue 17). Without the seed the
+// three-lobe threshold onset moved by 2.8 % over the balance tolerances (README, "Why the
+// run-up onset lags").
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -15,6 +14,7 @@
 #include "transient/onset_detection.h"
 #include "transient/runup.h"
 #include "transient/verify_onsets.h"
+#include "transient/whirl_cycles.h"
 
 namespace whirl {
 namespace {
@@ -27,8 +27,8 @@ std::vector<std::string> short_films() {
 std::optional<double> seeded_onset(const std::string& case_name, double rtol, double massless_accuracy) {
   std::vector<std::string> overrides = short_films();
   overrides.push_back(fmt::format("runup.rtol={}", rtol));
-  overrides.push_back("runup.perturbation.enabled=true");
-  const Model model = build_model(read_case(test::source_case(case_name), overrides));
+  // verify's run-up: the case's seed, the unbalance left out ([verify] unbalance = false).
+  const Model model = autonomous_model(read_case(test::source_case(case_name), overrides));
   RunupOptions options = test::quiet();
   options.runup = verify_runup_spec(model.spec.runup);
   options.massless_accuracy = massless_accuracy;
@@ -37,8 +37,7 @@ std::optional<double> seeded_onset(const std::string& case_name, double rtol, do
   const RunupResult r = run_runup(model, options);
   EXPECT_EQ(r.status, RunupStatus::kCompleted) << r.message;
   const RunupAnalysis a = analyze_runup(r.recording, model, model.spec.runup.sample_rate);
-  const WhirlEvent* onset = first_onset(a);
-  return onset ? std::optional<double>(onset->speed_hz) : std::nullopt;
+  return a.growth.onset_speed_hz;
 }
 
 void expect_reproducible(const std::string& case_name) {
@@ -51,10 +50,11 @@ void expect_reproducible(const std::string& case_name) {
   }
 }
 
-TEST(VerifyReproducibility, CircularLavalOnsetHoldsOverTheTolerances) { expect_reproducible("laval_circular.toml"); }
+TEST(VerifyReproducibility, CircularLavalGrowthOnsetHoldsOverTheTolerances) { expect_reproducible("laval_circular.toml"); }
 
-// The three-lobe case holds too (measured: within 1 %), but its five run-ups take 100 s on the
-// 2-core VM (the balance at 0.01 of IDA's tolerance), too long for CI.
+// The three-lobe case's threshold onset held within 1 % before (five run-ups, 100 s on the
+// 2-core VM: too long for CI); its lag-free onset (Reynolds films) is 258.242 Hz at rtol 1e-6
+// and 258.243 Hz at 3e-6, the balance tolerances not measured (docs/numerics.md).
 
 }  // namespace
 }  // namespace whirl
