@@ -231,6 +231,7 @@ RunupResult settle_at_speed(const Model& model, double speed_hz, double settle_t
   spec.profile = SpeedProfileKind::kConstant;
   spec.speed_start_hz = spec.speed_end_hz = speed_hz;
   spec.duration = settle_time;
+  spec.perturbation.enabled = false;  // the steady state under the rotor's own loads, unseeded
   options.runup = spec;
   options.record = false;
   options.settle_time = 0.0;

@@ -115,8 +115,9 @@ struct RunupResult {
 RunupResult run_runup(const Model& model, const RunupOptions& options = {});
 
 // The paper's "transient steady state" (Sec. 3.1, docs/design.md §4.5): integrate at a constant
-// speed for settle_time from options.initial_state (default: rest) without recording;
-// the state is result.final_state.
+// speed for settle_time from options.initial_state (default: rest) without recording and
+// without the seeding perturbation (the steady state of the rotor's own loads); the state is
+// result.final_state.
 RunupResult settle_at_speed(const Model& model, double speed_hz, double settle_time,
                             RunupOptions options = {});
 
