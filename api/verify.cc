@@ -40,7 +40,9 @@ nlohmann::json verify_json(const std::string& name, const VerifyResult& v) {
                                       {"line_spacing_hz", p.line_spacing_hz},
                                       {"seed", p.seed}}
                      : nlohmann::json(nullptr)},
+          {"linear_growth_efolds", number_json(v.linear_growth_efolds)},
           {"status", to_string(v.status)},
+          {"message", v.message},
           {"agree", v.agree}};
 }
 
@@ -60,12 +62,12 @@ VerifyAnalysis verify_of_model(const Model& model, const VerifyRequest& request,
     return campbell_of_model(model, request.campbell);
   });
   if (between) between(diagram.data().result);
-  const RunupSpec runup = verify_runup_spec(spec.runup);
   // The linear analysis describes the autonomous system about the static equilibrium; the
   // run-up verifies that system unless the case keeps the unbalance ([verify] unbalance).
   std::optional<Model> autonomous;
   if (!spec.verify.unbalance && !spec.rotor.unbalance.empty()) autonomous = autonomous_model(spec);
   const Model& runup_model = autonomous ? *autonomous : model;
+  const RunupSpec runup = verify_runup_spec(runup_model, spec.runup);
   auto run = std::make_shared<const RunupRecord::Data>(numerical_errors_named(
       "verify: run-up", [&] { return runup_of_model(runup_model, request.runup, runup); }));
   const RunupAnalysis* analysis = run->analysis ? &*run->analysis : nullptr;

@@ -27,10 +27,33 @@ std::vector<int> perturbed_dofs(const Model& model, const PerturbationSpec& spec
   return dofs;
 }
 
+// Seed level per newton of static load per perturbed node, 1/sqrt(Hz).
+constexpr double kLevelPerLoad = 3e-6;
+constexpr double kLevelWithoutLoad = 1e-2;  // N/sqrt(Hz)
+
 }  // namespace
 
-RunupPerturbation::RunupPerturbation(const Model& model, const PerturbationSpec& spec) {
-  if (!spec.enabled) return;
+double default_perturbation_level(const Model& model, const PerturbationSpec& spec) {
+  Eigen::Vector2d load = Eigen::Vector2d::Zero();
+  for (const RotorNode& node : model.rotor.nodes) load += model.static_load.segment<2>(node.first_dof);
+  for (const BearingPlacement& b : model.bearings)
+    if (b.bearing->has_ring()) load += Eigen::Vector2d(model.static_load(b.dofs[2]), model.static_load(b.dofs[3]));
+  const std::size_t nodes = perturbed_dofs(model, spec).size() / 2;
+  if (!(load.norm() > 0.0) || nodes == 0) return kLevelWithoutLoad;
+  return kLevelPerLoad * load.norm() / static_cast<double>(nodes);
+}
+
+PerturbationSpec with_level(const Model& model, PerturbationSpec spec) {
+  if (!spec.level_given) {
+    spec.level = default_perturbation_level(model, spec);
+    spec.level_given = true;
+  }
+  return spec;
+}
+
+RunupPerturbation::RunupPerturbation(const Model& model, const PerturbationSpec& stated) {
+  if (!stated.enabled) return;
+  const PerturbationSpec spec = with_level(model, stated);
   dofs_ = perturbed_dofs(model, spec);
   const double df = spec.line_spacing_hz;
   lines_ = static_cast<int>(std::floor((spec.band_high_hz - spec.band_low_hz) / df + 1e-9));

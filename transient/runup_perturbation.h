@@ -14,11 +14,20 @@
 
 namespace whirl {
 
+// The level a perturbation without a stated one gets: 3e-6 /sqrt(Hz) times the static load
+// (the weight of rotor and rings, N) per perturbed node, so that the seeded whirl starts at
+// a similar fraction of the clearance on rotors of any size; 1e-2 N/sqrt(Hz) without loads.
+double default_perturbation_level(const Model& model, const PerturbationSpec& spec);
+
+// spec with its level: the stated one, else default_perturbation_level (level_given set).
+PerturbationSpec with_level(const Model& model, PerturbationSpec spec);
+
 class RunupPerturbation {
  public:
   RunupPerturbation() = default;  // no force
   // spec.enabled false: no force. Nodes: spec.nodes, else the journal node of every
-  // bearing; the force acts on their y and z DOFs, independently phased.
+  // bearing; the force acts on their y and z DOFs, independently phased. The level is
+  // with_level(model, spec)'s.
   RunupPerturbation(const Model& model, const PerturbationSpec& spec);
 
   bool empty() const { return dofs_.empty(); }

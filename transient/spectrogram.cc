@@ -89,8 +89,17 @@ Spectrogram compute_spectrogram(std::span<const double> signal, std::span<const 
   for (int j = 0; j < windows; ++j) {
     const std::size_t first = static_cast<std::size_t>(j) * hop;
     const auto seg = signal.subspan(first, n);
-    const double mean = std::accumulate(seg.begin(), seg.end(), 0.0) / n;
-    for (int i = 0; i < n; ++i) fft.input()[i] = (seg[i] - mean) * w[i];
+    // The window's least-squares line removed, not only its mean: on a ramp the static
+    // position drifts, and a drift's Hann leakage masked the seeded whirl below ~3e-4 c.
+    const double mid = 0.5 * (n - 1);
+    double mean = 0.0, trend = 0.0;
+    for (int i = 0; i < n; ++i) {
+      mean += seg[i];
+      trend += (i - mid) * seg[i];
+    }
+    mean /= n;
+    trend *= 12.0 / (static_cast<double>(n) * (static_cast<double>(n) * n - 1.0));
+    for (int i = 0; i < n; ++i) fft.input()[i] = (seg[i] - mean - trend * (i - mid)) * w[i];
     fft.execute();
     for (int k = 0; k < bins; ++k) {
       const bool edge = k == 0 || (n % 2 == 0 && k == n / 2);  // bins without a mirror image

@@ -1,6 +1,6 @@
 // Short-time Fourier transform of a recorded channel (paper Sec. 2.5, docs/design.md §4.9):
 // Hann window of SpectrogramSpec::window seconds shifted by SpectrogramSpec::shift, the
-// window mean removed, single-sided amplitude per frequency bin scaled so that a sine of
+// window's least-squares line removed, single-sided amplitude per frequency bin scaled so that a sine of
 // amplitude A shows a peak of A. Per window also its mid time and mean shaft speed.
 #pragma once
 

@@ -1,12 +1,25 @@
 // Linear onset against the run-up's whirl: the comparison and its status.
 #include "transient/verify_onsets.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "transient/runup_perturbation.h"
+
 namespace whirl {
 namespace {
+
+// verify's IDA position tolerance per metre of the smallest film clearance: a seeded whirl
+// near atol is not protected by the error test, and low-order BDF steps held one flat at
+// Re lambda = 23 1/s (docs/numerics.md, "Seeded growth: the seed, IDA's tolerance and the band").
+constexpr double kAtolPerClearance = 1e-7;
+
+// e-folds of linear growth a run-up needs to show an onset: from the seed past the growth
+// band's floor (20 x the seed, 3 e-folds) through a few of its windows.
+constexpr double kVisibleEfolds = 5.0;
 
 // Why a sweep is not ok(): its first failed speed, else its first unrefined crossing.
 std::string campbell_failure(const CampbellResult& campbell) {
@@ -54,6 +67,20 @@ void compare_growth(const CampbellResult& campbell, const RunupAnalysis* analysi
   if (squared_linear > 0.0) v.growth_difference = std::sqrt(squared_difference / squared_linear);
 }
 
+// The time integral of max(Re lambda, 0) over the run-up's windows (trapezoids; speeds
+// outside the Campbell range count as no growth).
+double linear_growth_efolds(const CampbellResult& campbell, const RunupAnalysis& analysis) {
+  const auto points = critical_real_part(campbell);
+  const Spectrogram& s = analysis.spectrogram;
+  const auto rate = [&](std::size_t j) {
+    const double r = interpolate(points, s.speeds_hz[j]);
+    return std::isnan(r) ? 0.0 : std::max(r, 0.0);
+  };
+  double efolds = 0.0;
+  for (std::size_t j = 1; j < s.times.size(); ++j) efolds += 0.5 * (rate(j) + rate(j - 1)) * (s.times[j] - s.times[j - 1]);
+  return efolds;
+}
+
 double relative(const std::optional<double>& x, const std::optional<double>& reference) {
   return x && reference ? std::abs(*x - *reference) / *reference : std::nan("");
 }
@@ -64,6 +91,7 @@ const char* to_string(VerifyStatus status) {
   switch (status) {
     case VerifyStatus::kAgree: return "agree";
     case VerifyStatus::kDisagree: return "disagree";
+    case VerifyStatus::kInconclusive: return "inconclusive";
     case VerifyStatus::kRunupInterrupted: return "runup_interrupted";
     case VerifyStatus::kRunupFailed: return "runup_failed";
     case VerifyStatus::kCampbellFailed: return "campbell_failed";
@@ -71,9 +99,12 @@ const char* to_string(VerifyStatus status) {
   return "?";
 }
 
-RunupSpec verify_runup_spec(const RunupSpec& runup) {
+RunupSpec verify_runup_spec(const Model& model, const RunupSpec& runup) {
   RunupSpec r = runup;
   if (!r.perturbation.given) r.perturbation.enabled = true;
+  r.perturbation = with_level(model, r.perturbation);
+  for (const BearingPlacement& b : model.bearings)
+    for (double c : b.bearing->clearances()) r.atol = std::min(r.atol, kAtolPerClearance * c);
   return r;
 }
 
@@ -115,6 +146,7 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
   v.onsets_agree = v.linear_speed_hz || compared ? relative(compared, v.linear_speed_hz) <= options.tolerance
                                                  : true;  // neither has an onset
   compare_growth(campbell, analysis, v);
+  if (v.linear_speed_hz && analysis) v.linear_growth_efolds = linear_growth_efolds(campbell, *analysis);
   // Nothing to compare (no growth, or no linear value at its speeds) is left to the onsets;
   // the threshold comparison reports the growth rates without judging them.
   v.growth_agree = !growth || std::isnan(v.growth_difference) || v.growth_difference <= options.growth_tolerance;
@@ -128,6 +160,15 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
   } else if (!campbell.ok()) {
     v.status = VerifyStatus::kCampbellFailed;
     v.message = campbell_failure(campbell);
+  } else if (v.linear_speed_hz && !v.runup_speed_hz && !v.growth_onset_speed_hz && analysis &&
+             v.linear_growth_efolds < kVisibleEfolds) {
+    v.status = VerifyStatus::kInconclusive;
+    const Spectrogram& s = analysis->spectrogram;
+    v.message = fmt::format("the run-up ends at {:.1f} Hz; by the linear analysis (onset {:.1f} Hz) its whirl grows "
+                            "{:.1f} e-folds up to there, fewer than the {:.0f} a measurable onset needs: extend the "
+                            "run-up past the onset (runup.speed_end, runup.duration)",
+                            s.speeds_hz.empty() ? 0.0 : s.speeds_hz.back(), *v.linear_speed_hz,
+                            v.linear_growth_efolds, kVisibleEfolds);
   } else {
     v.status = v.agree ? VerifyStatus::kAgree : VerifyStatus::kDisagree;
   }

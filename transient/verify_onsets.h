@@ -27,8 +27,10 @@ struct VerifyOptions {
 
 // kAgree and kDisagree compare two complete analyses; otherwise the run-up (first) or the
 // Campbell sweep did not complete and the comparison is of what they found.
-enum class VerifyStatus { kAgree, kDisagree, kRunupInterrupted, kRunupFailed, kCampbellFailed };
-const char* to_string(VerifyStatus status);  // "agree", "disagree", "runup_interrupted", ...
+// kInconclusive: the run-up shows no onset, and by the linear analysis its whirl grows too
+// little within the run to show one (the run-up ends at or just past the linear onset).
+enum class VerifyStatus { kAgree, kDisagree, kInconclusive, kRunupInterrupted, kRunupFailed, kCampbellFailed };
+const char* to_string(VerifyStatus status);  // "agree", "disagree", "inconclusive", ...
 
 struct GrowthComparison {
   double speed_hz = 0.0;
@@ -38,7 +40,7 @@ struct GrowthComparison {
 
 struct VerifyResult {
   VerifyStatus status = VerifyStatus::kAgree;
-  std::string message;  // what did not complete, where (empty for kAgree and kDisagree)
+  std::string message;  // what did not complete, where, or why inconclusive (else empty)
   // The onsets, absent where the analysis found none in the speed range: linear, the
   // run-up's threshold crossing (lags the linear one), and the run-up's lag-free one.
   std::optional<double> linear_speed_hz, linear_frequency_hz, runup_speed_hz, runup_frequency_hz;
@@ -54,14 +56,20 @@ struct VerifyResult {
   bool onsets_agree = false;  // within tolerance, or neither analysis has an onset
   bool growth_agree = false;  // within growth_tolerance, or no growth to compare
   bool agree = false;         // both (whatever the status)
+  // The e-folds the linear analysis predicts the whirl to grow over the run-up's windows,
+  // the time integral of max(Re lambda, 0) along its speeds (NaN without a linear onset).
+  double linear_growth_efolds = std::numeric_limits<double>::quiet_NaN();
   VerifyOptions options;      // the tolerances used
   PerturbationSpec perturbation;  // the run-up's seeding force
   bool unbalance = false;         // whether the run-up kept the rotor's unbalance
 };
 
 // The run-up verify makes: the case's, with the seeding perturbation on unless the case
-// switches it off ([runup.perturbation] enabled = false).
-RunupSpec verify_runup_spec(const RunupSpec& runup);
+// switches it off ([runup.perturbation] enabled = false) and its level resolved
+// (with_level), and IDA's position tolerance atol at most 1e-7 of the smallest film
+// clearance, so that IDA resolves the seeded whirl (docs/numerics.md, "Seeded growth: the
+// seed, IDA's tolerance and the band").
+RunupSpec verify_runup_spec(const Model& model, const RunupSpec& runup);
 
 // Index into campbell.modes of the mode whose onset is compared, else of the least damped
 // one; -1 without modes.

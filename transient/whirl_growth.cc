@@ -84,6 +84,22 @@ void fit_onset(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peak
   if (c(1) > 0.0 && std::isfinite(c(1)) && std::isfinite(c(2))) g.onset_speed_hz = -c(2) / c(1);
 }
 
+// On a rising speed the linear growth rate rises with the speed; a whirl that saturates in
+// a small limit cycle before the ceiling (a supercritical onset) shows a rate that falls
+// again. The linear windows end half a slope width after the largest rate.
+int unsaturated_end(const Spectrogram& s, const std::vector<GrowthSample>& samples, int first, int last,
+                    double half_width) {
+  if (samples.empty() || !(s.speeds_hz[last - 1] > s.speeds_hz[first])) return last;
+  const auto peak = std::max_element(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
+    return a.rate_per_s < b.rate_per_s;
+  });
+  int end = first;
+  while (end < last && s.times[end] <= peak->time_s + half_width + 1e-12) ++end;
+  return end;
+}
+
+bool within(double x, double a, double b) { return x >= std::min(a, b) && x <= std::max(a, b); }
+
 }  // namespace
 
 WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peaks,
@@ -112,7 +128,17 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
     g.samples.push_back({s.times[j], s.speeds_hz[j], peaks[j].frequency_hz, lobe_amplitude(s, j, peaks[j].bin),
                          slope(t, log_a)});
   }
-  fit_onset(s, peaks, first, last, g);
+  const int end = unsaturated_end(s, g.samples, first, last, o.slope_half_width);
+  if (end - first < o.min_windows) {
+    g.samples.clear();
+    return g;
+  }
+  std::erase_if(g.samples, [&](const GrowthSample& x) { return x.time_s > s.times[end - 1]; });
+  fit_onset(s, peaks, first, end, g);
+  // The onset precedes the growth it explains: a zero after the first growth window or
+  // before the run's first window is an extrapolation the windows do not support.
+  if (g.onset_speed_hz && !within(*g.onset_speed_hz, s.speeds_hz.front(), s.speeds_hz[first]))
+    g.onset_speed_hz.reset();
   return g;
 }
 

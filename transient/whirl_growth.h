@@ -4,7 +4,8 @@
 // peak is the growth rate s exactly while s and w change slowly. It is taken where the
 // growth is linear: above floor_factor x the seed level (the median peak before the whirl
 // first passes the ceiling, which the seeding perturbation sets) and below ceiling x the film
-// clearance, before the whirl first passes the ceiling. The lag-free onset is the zero of
+// clearance, before the whirl first passes the ceiling, and on a rising speed no later than
+// the largest rate (a whirl that saturates below the ceiling). The lag-free onset is the zero of
 // s = a (speed - onset) fitted to those windows through ln A itself:
 // ln A = c + a (integral of speed dt - onset t), linear in (c, a, a onset).
 #pragma once
@@ -20,7 +21,7 @@ struct SubsynchronousPeak;  // onset_detection.h
 
 struct GrowthOptions {
   double clearance = 0.0;      // m, the film clearance the ceiling is a fraction of
-  double floor_factor = 5.0;   // lower bound: this many times the seed level
+  double floor_factor = 20.0;  // lower bound: this many times the seed level
   double ceiling = 0.1;        // upper bound: this fraction of the clearance
   // Half-width of the least-squares slope of ln A, s; about half a spectrogram window.
   double slope_half_width = 0.05;
@@ -37,8 +38,8 @@ struct WhirlGrowth {
   double seed_level = 0.0;  // median subsynchronous peak of the run
   double floor = 0.0, ceiling = 0.0;  // the linear-growth band, unit of the signal
   std::vector<GrowthSample> samples;  // the linear-growth windows, in time order
-  // Zero of the fitted rate = a (speed - onset); absent without enough windows or with a
-  // slope a <= 0.
+  // Zero of the fitted rate = a (speed - onset); absent without enough windows, with a
+  // slope a <= 0, or outside the speeds from the run's first window to the first growth one.
   std::optional<double> onset_speed_hz;
   double rate_slope = 0.0;  // a, 1/s per Hz
 };

@@ -25,7 +25,9 @@ std::string xml_escape(const std::string& text) {
   return out;
 }
 
-bool is_error(VerifyStatus s) { return s != VerifyStatus::kAgree && s != VerifyStatus::kDisagree; }
+bool is_error(VerifyStatus s) {
+  return s != VerifyStatus::kAgree && s != VerifyStatus::kDisagree && s != VerifyStatus::kInconclusive;
+}
 
 }  // namespace
 

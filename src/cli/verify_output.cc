@@ -100,7 +100,8 @@ unset multiplot
 int verify_exit_code(VerifyStatus status) {
   switch (status) {
     case VerifyStatus::kAgree: return kSuccess;
-    case VerifyStatus::kDisagree: return kVerifyFailed;
+    case VerifyStatus::kDisagree:
+    case VerifyStatus::kInconclusive: return kVerifyFailed;
     case VerifyStatus::kRunupInterrupted: return kInterrupted;
     case VerifyStatus::kRunupFailed:
     case VerifyStatus::kCampbellFailed: return kNumericalFailure;
@@ -151,7 +152,9 @@ std::string describe_verify(const std::string& case_name, const VerifyResult& v)
                      percent(v.relative_difference), show(v.runup_speed_hz), show(v.runup_frequency_hz),
                      percent(v.threshold_relative_difference), growth ? "growth" : "threshold",
                      percent(v.options.tolerance), v.growth_rates.size(), percent(v.growth_difference),
-                     percent(v.options.growth_tolerance), growth ? "" : ", not judged", v.agree ? "AGREE" : "DISAGREE");
+                     percent(v.options.growth_tolerance), growth ? "" : ", not judged",
+                     v.status == VerifyStatus::kInconclusive ? "INCONCLUSIVE: " + v.message
+                                                             : std::string(v.agree ? "AGREE" : "DISAGREE"));
 }
 
 }  // namespace whirl::cli

@@ -76,6 +76,7 @@ void read_perturbation(Section s, const RotorSpec& rotor, PerturbationSpec& p) {
   Context& ctx = s.context();
   p.given = true;
   p.enabled = s.boolean("enabled").value_or(true);
+  p.level_given = s.get("level") != nullptr;
   p.level = s.quantity_or("level", QuantityKind::kDimensionless, p.level, kPositive);
   if (const auto* band = s.get("band")) {
     const auto* a = ctx.array(*band, s.key_path("band"), 2, "[low, high] in Hz");

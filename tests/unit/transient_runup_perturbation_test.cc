@@ -29,6 +29,7 @@ PerturbationSpec spec(double level, std::uint64_t seed) {
   PerturbationSpec p;
   p.enabled = true;
   p.level = level;
+  p.level_given = true;
   p.band_low_hz = 10.0;
   p.band_high_hz = 110.0;
   p.line_spacing_hz = 0.5;

@@ -22,12 +22,13 @@ struct Signal {
   std::vector<double> x, speed_hz;
 };
 
-Signal sine(double amplitude, double frequency_hz, double duration, double offset = 0.0) {
+// A sine on an offset and a drift (m/s: the static position moving on a ramp).
+Signal sine(double amplitude, double frequency_hz, double duration, double offset = 0.0, double drift = 0.0) {
   Signal s;
   const int n = static_cast<int>(duration * kRate);
   for (int i = 0; i < n; ++i) {
     const double t = i / kRate;
-    s.x.push_back(offset + amplitude * std::sin(2.0 * kPi * frequency_hz * t + 0.3));
+    s.x.push_back(offset + drift * t + amplitude * std::sin(2.0 * kPi * frequency_hz * t + 0.3));
     s.speed_hz.push_back(100.0 + 10.0 * t);
   }
   return s;
@@ -50,17 +51,19 @@ SpectrogramSpec paper_windows() {  // paper Sec. 2.5: 0.11 s windows shifted by 
 TEST(Spectrogram, SineOnABinHasItsAmplitudeAndFrequency) {
   const double df = kRate / std::lround(0.11 * kRate);  // 9.0909 Hz
   const double f = 17 * df;
-  const Signal sig = sine(3e-6, f, 1.0, 4e-5);  // the offset (a static eccentricity) is removed
+  // The offset (a static eccentricity) and the drift are removed with the window's line.
+  const Signal sig = sine(3e-6, f, 1.0, 4e-5, 2e-5);
   const Spectrogram s = compute_spectrogram(sig.x, sig.speed_hz, kRate, paper_windows());
   ASSERT_GT(s.times.size(), 10u);
   EXPECT_NEAR(s.resolution_hz, df, 1e-12);
   for (std::size_t j = 0; j < s.times.size(); ++j) {
     EXPECT_EQ(peak_bin(s, static_cast<int>(j)), 17);
-    // Exact up to rounding: the window holds whole periods of the sine.
-    EXPECT_NEAR(s.amplitude(j, 17), 3e-6, 1e-12);
+    // Exact but for the sine's own share of the fitted line, whose Hann leakage is below
+    // 1e-5 of the amplitude at bin 17 (without the line's removal the drift leaks 4e-8 m).
+    EXPECT_NEAR(s.amplitude(j, 17), 3e-6, 3e-11);
     // A Hann window spreads an on-bin sine over bins k +- 1 only, at half amplitude.
-    EXPECT_NEAR(s.amplitude(j, 16), 1.5e-6, 1e-12);
-    EXPECT_LT(s.amplitude(j, 20), 1e-12);
+    EXPECT_NEAR(s.amplitude(j, 16), 1.5e-6, 3e-11);
+    EXPECT_LT(s.amplitude(j, 20), 3e-11);
   }
 }
 

@@ -1,9 +1,12 @@
 // Unit tests of compare_onsets (transient/verify_onsets.h): the lag-free (growth) onset
 // agreeing within the tolerance, disagreeing beyond it, no onset on either side, one onset
-// missing, the growth rates against Re lambda interpolated on the sweep, the verify run-up's
-// perturbation, and the order of the statuses (run-up interrupted or failed before a failed
+// missing, no whirl in a run too short to show one (inconclusive), the growth rates against
+// Re lambda interpolated on the sweep, the verify run-up's perturbation, and the order of the statuses (run-up interrupted or failed before a failed
 // Campbell sweep).
 #include "transient/verify_onsets.h"
+
+#include "model/model.h"
+#include "support/laval_case.h"
 
 #include <gtest/gtest.h>
 
@@ -97,11 +100,28 @@ TEST(VerifyOnsets, GrowthRatesAreComparedWithReLambdaAtTheSameSpeeds) {
 }
 
 TEST(VerifyOnsets, VerifyRunupsAreSeededUnlessTheCaseSaysNo) {
+  const Model model = build_model(test::laval_case({}));
   RunupSpec r;
-  EXPECT_TRUE(verify_runup_spec(r).perturbation.enabled);
+  EXPECT_TRUE(verify_runup_spec(model, r).perturbation.enabled);
   r.perturbation.given = true;  // [runup.perturbation] enabled = false
   r.perturbation.enabled = false;
-  EXPECT_FALSE(verify_runup_spec(r).perturbation.enabled);
+  EXPECT_FALSE(verify_runup_spec(model, r).perturbation.enabled);
+}
+
+// The Laval rotor: 2.5 kg at the disk, the massless journals perturbed; film clearance
+// 9 mm x 3.58e-3 = 32.2 um.
+TEST(VerifyOnsets, VerifyRunupsSeedPerStaticLoadAndResolveTheSeed) {
+  const Model model = build_model(test::laval_case({}));
+  const RunupSpec r = verify_runup_spec(model, RunupSpec{});
+  EXPECT_NEAR(r.perturbation.level, 3e-6 * 2.5 * 9.81 / 2.0, 1e-12);
+  EXPECT_TRUE(r.perturbation.level_given);
+  EXPECT_NEAR(r.atol, 1e-7 * 9e-3 * 3.58e-3, 1e-18);
+  RunupSpec stated;
+  stated.perturbation.level = 0.5;
+  stated.perturbation.level_given = true;
+  stated.atol = 1e-13;
+  EXPECT_EQ(verify_runup_spec(model, stated).perturbation.level, 0.5);
+  EXPECT_EQ(verify_runup_spec(model, stated).atol, 1e-13);  // a tighter one is kept
 }
 
 TEST(VerifyOnsets, NoOnsetOnEitherSideAgrees) {
@@ -120,6 +140,34 @@ TEST(VerifyOnsets, AnOnsetOnOneSideOnlyDisagrees) {
   const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.15));
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
   EXPECT_TRUE(std::isnan(v.relative_difference));
+}
+
+// A run-up without any whirl: windows every 0.1 s at 100 + 10 t Hz up to end_hz.
+RunupAnalysis quiet_run_to(double end_hz) {
+  RunupAnalysis a;
+  for (int i = 0; 100.0 + i <= end_hz + 1e-9; ++i) {
+    a.spectrogram.times.push_back(0.1 * i);
+    a.spectrogram.speeds_hz.push_back(100.0 + i);
+  }
+  return a;
+}
+
+// Re lambda = 0.5 (speed - 200) 1/s per Hz on 10 Hz/s: the whirl grows (speed - 200)^2 / 40
+// e-folds up to a speed; 5 e-folds, what an onset needs, at 214.1 Hz.
+TEST(VerifyOnsets, NoWhirlInARunThatEndsNearTheOnsetIsInconclusive) {
+  const RunupAnalysis a = quiet_run_to(210.0);
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.05));
+  EXPECT_EQ(v.status, VerifyStatus::kInconclusive);
+  EXPECT_NEAR(v.linear_growth_efolds, 100.0 / 40.0, 1e-9);
+  EXPECT_NE(v.message.find("runup.speed_end"), std::string::npos) << v.message;
+  EXPECT_FALSE(v.agree);
+}
+
+TEST(VerifyOnsets, NoWhirlInARunWellPastTheOnsetDisagrees) {
+  const RunupAnalysis a = quiet_run_to(230.0);
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.05));
+  EXPECT_EQ(v.status, VerifyStatus::kDisagree);
+  EXPECT_NEAR(v.linear_growth_efolds, 900.0 / 40.0, 1e-9);
 }
 
 TEST(VerifyOnsets, RunupStatusComesBeforeTheCampbellSweepsAndKeepsTheComparison) {

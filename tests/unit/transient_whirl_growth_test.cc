@@ -62,7 +62,7 @@ WhirlGrowth measure(const Signal& signal) {
 TEST(WhirlGrowth, RatesFollowTheGrowthAndTheOnsetIsItsZero) {
   const WhirlGrowth g = measure(whirl_signal(4.5, 1e-5, 1e-8));
   ASSERT_GE(g.samples.size(), 10u);
-  EXPECT_DOUBLE_EQ(g.floor, 5 * g.seed_level);
+  EXPECT_DOUBLE_EQ(g.floor, 20 * g.seed_level);
   for (const GrowthSample& x : g.samples) {
     EXPECT_GT(x.amplitude, g.floor);
     EXPECT_LT(x.amplitude, g.ceiling);

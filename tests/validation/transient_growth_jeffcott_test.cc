@@ -6,7 +6,7 @@
 // for the forward mode (the principal root), unstable from Omega = c omega_n / q (503.3 Hz).
 // The run-up is a linear ramp through the onset with the default seeding perturbation at the
 // disk; its measured growth rate must be Re lambda within 2 % where the seed's share is
-// under 1 %, and its lag-free onset c omega_n / q within 3 % (see the assertion).
+// under 1 %, and its lag-free onset c omega_n / q within 1 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,11 +65,8 @@ TEST(JeffcottRunupGrowth, GrowthRateIsReLambdaAndOnsetIsCOmegaNOverQ) {
   EXPECT_GE(compared, 3);
   const double onset_hz = kDamping * std::sqrt(kStiffness / kMass) / kCross / kTwoPi;
   ASSERT_TRUE(growth.onset_speed_hz);
-  // The target is 1 %; measured 2.5 % low (490.6 Hz): the fit of ln A includes the
-  // windows near the floor (5 x the seed), where the seed's noise response still carries a
-  // tenth of the amplitude and the rates read 9 % under Re lambda. 3 % is what the method
-  // holds today, not the target (README, "Why the run-up onset lags").
-  EXPECT_NEAR(*growth.onset_speed_hz, onset_hz, 0.03 * onset_hz);
+  // The target; measured 499.8 Hz (-0.7 %) with the growth band from 20x the seed.
+  EXPECT_NEAR(*growth.onset_speed_hz, onset_hz, 0.01 * onset_hz);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ std::optional<double> seeded_onset(const std::string& case_name, double rtol, do
   // verify's run-up: the case's seed, the unbalance left out ([verify] unbalance = false).
   const Model model = autonomous_model(read_case(test::source_case(case_name), overrides));
   RunupOptions options = test::quiet();
-  options.runup = verify_runup_spec(model.spec.runup);
+  options.runup = verify_runup_spec(model, model.spec.runup);
   options.massless_accuracy = massless_accuracy;
   ModelWorkspace ws = model.make_workspace();
   options.initial_state = equilibrium_state(model, model.spec.runup.speed_start_hz, ws);
@@ -53,8 +53,8 @@ void expect_reproducible(const std::string& case_name) {
 TEST(VerifyReproducibility, CircularLavalGrowthOnsetHoldsOverTheTolerances) { expect_reproducible("laval_circular.toml"); }
 
 // The three-lobe case's threshold onset held within 1 % before (five run-ups, 100 s on the
-// 2-core VM: too long for CI); its lag-free onset (Reynolds films) is 258.242 Hz at rtol 1e-6
-// and 258.243 Hz at 3e-6, the balance tolerances not measured (docs/numerics.md).
+// 2-core VM: too long for CI); its lag-free onset (Reynolds films) is 252.680, 252.672 and
+// 252.682 Hz at rtol 1e-6, 3e-7 and 3e-6, the balance tolerances not measured.
 
 }  // namespace
 }  // namespace whirl

@@ -37,12 +37,9 @@ TEST(VerifyRigidRotor, LagFreeOnsetMatchesLundsCriterion) {
   const double lund = lund_onset_hz();
   EXPECT_NEAR(j["linear_onset_speed_hz"].get<double>(), lund, 1e-5 * lund);
   ASSERT_TRUE(j["runup_growth_onset_speed_hz"].is_number()) << j.dump(2);
-  // The issue's target is 3 %; measured 4.0 % high (191.9 Hz against 184.46 Hz): the rates
-  // near the growth band's floor read under Re lambda (6.9 against 9.5 1/s at 197.5 Hz), where
-  // the seed's resonant response near the onset still carries part of the amplitude. The
-  // default tolerance of 5 % is what the method holds today (README, "Why the run-up onset
-  // lags").
-  EXPECT_NEAR(j["runup_growth_onset_speed_hz"].get<double>(), lund, 0.05 * lund);
+  // The issue's target, 3 % (measured: 184.19 Hz, -0.15 %, with the load-scaled seed and
+  // the clearance-scaled atol of verify's run-up).
+  EXPECT_NEAR(j["runup_growth_onset_speed_hz"].get<double>(), lund, 0.03 * lund);
   ASSERT_GE(j["growth_rates"].size(), 3u);
   for (const auto& g : j["growth_rates"]) EXPECT_GT(g["measured_per_s"].get<double>(), 0.0);
   EXPECT_EQ(j["perturbation"]["seed"].get<int>(), 1);
