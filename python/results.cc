@@ -117,7 +117,7 @@ void bind_runup_and_verify(py::module_& m) {
       .def_property_readonly("onsets", &RunupRecord::onsets, "The whirl onsets.")
       .def("to_json", &RunupRecord::to_json, py::arg("indent") = 2, "The JSON of `whirl runup --json`.");
   py::class_<Verification>(m, "Verification", "Linear onset against run-up onset (whirl.verify).")
-      .def_readonly("status", &Verification::status, "'agree', 'disagree', 'runup_interrupted', ...")
+      .def_readonly("status", &Verification::status, "'agree', 'disagree', 'inconclusive', 'runup_interrupted', ...")
       .def_readonly("agree", &Verification::agree, "Both onsets within the tolerance, or neither found.")
       .def_readonly("linear_onset_speed_hz", &Verification::linear_onset_speed_hz, "Hz or None.")
       .def_readonly("runup_onset_speed_hz", &Verification::runup_onset_speed_hz,

@@ -14,6 +14,11 @@
 namespace whirl {
 namespace {
 
+// Ctrl-C, through the cycles' flag or the shooting's own (an API caller may set either).
+bool stopped(const CycleOptions& options) {
+  return (options.stop && options.stop->load()) || (options.shooting.stop && options.shooting.stop->load());
+}
+
 // The critical mode at the onset: the eigenvector whose frequency is nearest the crossing's.
 struct CriticalMode {
   ModelState equilibrium;
@@ -188,7 +193,7 @@ HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const Cy
   const BranchSetting setting{flow, mode, dof, flow.velocity_component(dof), flow.position_component(dof)};
   std::vector<double> amplitudes;
   double growth = options.branch_growth;
-  for (int j = 0; j < options.branch_points && !(options.stop && options.stop->load());) {
+  for (int j = 0; j < options.branch_points && !stopped(options);) {
     if (options.progress) options.progress({"branch", flow.parameter(), j, options.branch_points});
     const double amplitude = amplitudes.empty() ? options.branch_first_amplitude * flow.clearance() : amplitudes.back() * growth;
     BranchGuess g = branch_guess(flow, model, mode, dof, amplitude, amplitudes, h.branch);
@@ -201,7 +206,7 @@ HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const Cy
       if (largest_eps(h.branch.back()) > options.branch_max_eps) break;
       continue;
     }
-    if (options.stop && options.stop->load()) {
+    if (stopped(options)) {
       h.message = "the branch was interrupted";
       break;
     }
@@ -213,7 +218,7 @@ HopfPoint follow_hopf_branch(const Model& model, const Crossing& onset, const Cy
     growth = std::sqrt(growth);
   }
   classify(h, amplitudes);
-  if (h.type == "subcritical" && !(options.stop && options.stop->load())) {
+  if (h.type == "subcritical" && !stopped(options)) {
     refine_turn(setting, h, amplitudes, options);
     h.fold_speed_hz = fold_speed(h.branch, amplitudes);
   }

@@ -68,7 +68,8 @@ void compare_growth(const CampbellResult& campbell, const RunupAnalysis* analysi
 }
 
 // The time integral of max(Re lambda, 0) over the run-up's windows (trapezoids; speeds
-// outside the Campbell range count as no growth).
+// below the Campbell range count as no growth; NaN when a window lies above the range, where
+// the linear analysis says nothing).
 double linear_growth_efolds(const CampbellResult& campbell, const RunupAnalysis& analysis) {
   const auto points = critical_real_part(campbell);
   const Spectrogram& s = analysis.spectrogram;
@@ -76,6 +77,9 @@ double linear_growth_efolds(const CampbellResult& campbell, const RunupAnalysis&
     const double r = interpolate(points, s.speeds_hz[j]);
     return std::isnan(r) ? 0.0 : std::max(r, 0.0);
   };
+  if (points.empty()) return std::nan("");
+  for (double speed : s.speeds_hz)
+    if (speed > points.back().first) return std::nan("");
   double efolds = 0.0;
   for (std::size_t j = 1; j < s.times.size(); ++j) efolds += 0.5 * (rate(j) + rate(j - 1)) * (s.times[j] - s.times[j - 1]);
   return efolds;
@@ -164,7 +168,7 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
              v.linear_growth_efolds < kVisibleEfolds) {
     v.status = VerifyStatus::kInconclusive;
     const Spectrogram& s = analysis->spectrogram;
-    v.message = fmt::format("the run-up ends at {:.1f} Hz; by the linear analysis (onset {:.1f} Hz) its whirl grows "
+    v.message = fmt::format("the run-up's last window is at {:.1f} Hz; by the linear analysis (onset {:.1f} Hz) its whirl grows "
                             "{:.1f} e-folds up to there, fewer than the {:.0f} a measurable onset needs: extend the "
                             "run-up past the onset (runup.speed_end, runup.duration)",
                             s.speeds_hz.empty() ? 0.0 : s.speeds_hz.back(), *v.linear_speed_hz,

@@ -57,7 +57,8 @@ struct VerifyResult {
   bool growth_agree = false;  // within growth_tolerance, or no growth to compare
   bool agree = false;         // both (whatever the status)
   // The e-folds the linear analysis predicts the whirl to grow over the run-up's windows,
-  // the time integral of max(Re lambda, 0) along its speeds (NaN without a linear onset).
+  // the time integral of max(Re lambda, 0) along its speeds (NaN without a linear onset or
+  // when the run-up goes past the Campbell range).
   double linear_growth_efolds = std::numeric_limits<double>::quiet_NaN();
   VerifyOptions options;      // the tolerances used
   PerturbationSpec perturbation;  // the run-up's seeding force

@@ -86,7 +86,9 @@ void fit_onset(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peak
 
 // On a rising speed the linear growth rate rises with the speed; a whirl that saturates in
 // a small limit cycle before the ceiling (a supercritical onset) shows a rate that falls
-// again. The linear windows end half a slope width after the largest rate.
+// again. The linear windows end half a slope width after the largest centred rate, also
+// when that is the last one (windows that have no centred rate of their own and lie
+// beyond it are left out: on the Laval cases' 0.022 s shift, the band's last window).
 int unsaturated_end(const Spectrogram& s, const std::vector<GrowthSample>& samples, int first, int last,
                     double half_width) {
   if (samples.empty() || !(s.speeds_hz[last - 1] > s.speeds_hz[first])) return last;

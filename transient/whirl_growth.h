@@ -4,8 +4,8 @@
 // peak is the growth rate s exactly while s and w change slowly. It is taken where the
 // growth is linear: above floor_factor x the seed level (the median peak before the whirl
 // first passes the ceiling, which the seeding perturbation sets) and below ceiling x the film
-// clearance, before the whirl first passes the ceiling, and on a rising speed no later than
-// the largest rate (a whirl that saturates below the ceiling). The lag-free onset is the zero of
+// clearance, before the whirl first passes the ceiling, and on a rising speed up to half a
+// slope width after the largest rate (a whirl that saturates below the ceiling). The lag-free onset is the zero of
 // s = a (speed - onset) fitted to those windows through ln A itself:
 // ln A = c + a (integral of speed dt - onset t), linear in (c, a, a onset).
 #pragma once

@@ -22,7 +22,9 @@ struct GrowthRateValue {
 };
 
 struct Verification {
-  std::string status;  // "agree", "disagree", "runup_interrupted", "runup_failed", "campbell_failed"
+  // "agree", "disagree", "inconclusive", "runup_interrupted", "runup_failed", "campbell_failed";
+  // why inconclusive or what failed: to_json()'s "message".
+  std::string status;
   bool agree = false;
   // runup_onset: where the whirl passes the threshold; runup_growth_onset: where its measured
   // growth rate crosses zero (lag-free).

@@ -45,8 +45,8 @@ std::string junit_document(const std::vector<VerifiedCase>& cases) {
                           to_string(c.result.status), xml_escape(c.result.message), xml_escape(c.summary));
     } else if (!c.result.agree) {
       ++failures;
-      body += fmt::format(">\n      <failure type=\"disagree\" message=\"{}\">{}</failure>\n    </testcase>\n",
-                          xml_escape(c.summary), xml_escape(c.summary));
+      body += fmt::format(">\n      <failure type=\"{}\" message=\"{}\">{}</failure>\n    </testcase>\n",
+                          to_string(c.result.status), xml_escape(c.summary), xml_escape(c.summary));
     } else {
       body += fmt::format(">\n      <system-out>{}</system-out>\n    </testcase>\n", xml_escape(c.summary));
     }

@@ -171,9 +171,9 @@ enum class SpeedProfileKind { kConstant, kLinear, kCosine, kTable };
 struct PerturbationSpec {
   bool given = false;    // the case has the section (else: off in runup, on in verify)
   bool enabled = false;  // the force acts in the run-up
-  // N/sqrt(Hz), one-sided; not given: 3e-6 of the static load per perturbed node
-  // (default_perturbation_level, transient/runup_perturbation.h).
-  double level = 1e-2;
+  // N/sqrt(Hz), one-sided, when level_given; else with_level (transient/runup_perturbation.h)
+  // sets 3e-6 /sqrt(Hz) of the static load per perturbed node.
+  double level = 0.0;
   bool level_given = false;
   double band_low_hz = 5.0, band_high_hz = 1000.0;
   double line_spacing_hz = 1.0;

@@ -23,7 +23,7 @@ TEST(RunupReader, PerturbationIsOffWithoutItsSection) {
   const CaseSpec c = read_case_string(kCase, "case.toml");
   EXPECT_FALSE(c.runup.perturbation.given);
   EXPECT_FALSE(c.runup.perturbation.enabled);
-  EXPECT_EQ(c.runup.perturbation.level, 1e-2);
+  EXPECT_FALSE(c.runup.perturbation.level_given);  // the load-scaled default applies
 }
 
 TEST(RunupReader, PerturbationKeys) {

@@ -3,9 +3,8 @@
 // (transient/whirl_cycles.h), checked against what the shooting did not compute: Lund's
 // closed-form onset (tests/support/short_bearing_stability.h), the first Lyapunov
 // coefficient of the closed-form forces (tests/support/short_bearing_lyapunov.h), the
-// literature's sides
-// (subcritical at small eps0, supercritical at large: Myers 1984, Hollis & Taylor 1986,
-// Deepak & Noah 1998, Wang & Khonsari 2006), the Floquet multipliers (stability changes at
+// literature's sides as we recall them (subcritical at small eps0, supercritical at large;
+// not checked against the papers), the Floquet multipliers (stability changes at
 // the fold) and a run-down of the same DAE (the whirl persists below the onset down to
 // about the fold).
 #include <gtest/gtest.h>
