@@ -107,6 +107,7 @@ RunupSpec verify_runup_spec(const Model& model, const RunupSpec& runup) {
   RunupSpec r = runup;
   if (!r.perturbation.given) r.perturbation.enabled = true;
   r.perturbation = with_level(model, r.perturbation);
+  if (!r.perturbation.enabled) return r;  // an unseeded run-up keeps the case's numerics
   for (const BearingPlacement& b : model.bearings)
     for (double c : b.bearing->clearances()) r.atol = std::min(r.atol, kAtolPerClearance * c);
   return r;

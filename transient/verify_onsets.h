@@ -67,8 +67,8 @@ struct VerifyResult {
 
 // The run-up verify makes: the case's, with the seeding perturbation on unless the case
 // switches it off ([runup.perturbation] enabled = false) and its level resolved
-// (with_level), and IDA's position tolerance atol at most 1e-7 of the smallest film
-// clearance, so that IDA resolves the seeded whirl (docs/numerics.md, "Seeded growth: the
+// (with_level), and, when seeded, IDA's position tolerance atol at most 1e-7 of the smallest
+// film clearance, so that IDA resolves the seeded whirl (docs/numerics.md, "Seeded growth: the
 // seed, IDA's tolerance and the band").
 RunupSpec verify_runup_spec(const Model& model, const RunupSpec& runup);
 

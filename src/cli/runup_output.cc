@@ -27,8 +27,10 @@ void write_spectrogram(const CommandContext& context, const RunupResult& result,
                        const std::string& extra_marks) {
   const Spectrogram& s = analysis.spectrogram;
   if (s.times.empty()) return;
-  const double top_speed = *std::max_element(s.speeds_hz.begin(), s.speeds_hz.end());
-  const double f_max = 1.1 * top_speed;
+  const auto [low_speed, top_speed] = std::minmax_element(s.speeds_hz.begin(), s.speeds_hz.end());
+  const double f_max = 1.1 * *top_speed;
+  // Over shaft speed (a run-down too); at one constant speed over time, with 1X at that speed.
+  const bool over_time = !(*top_speed > *low_speed);
   const auto& dir = context.out();
   double amplitude_max = 0.0;
   {
@@ -73,10 +75,10 @@ void write_spectrogram(const CommandContext& context, const RunupResult& result,
     marks += fmt::format("set label {} at {},{},{} front point pt 7 ps 1.5 lc rgb 'red' tc rgb 'white' offset 1,{}\n",
                          gnuplot_quote(fmt::format("{} {:.4g} Hz at {:.4g} Hz", to_string(e.kind),
                                                    e.frequency_hz, e.speed_hz)),
-                         e.speed_hz, e.frequency_hz, amplitude_max, 1 + 1.5 * (i % 3));
+                         over_time ? e.time_s : e.speed_hz, e.frequency_hz, amplitude_max, 1 + 1.5 * (i % 3));
   }
   const std::string body = fmt::format(R"(set title {}
-set xlabel 'shaft speed [Hz]'
+set xlabel {}
 set ylabel 'frequency [Hz]'
 set cblabel {}
 set view map
@@ -87,12 +89,14 @@ set cbrange [{}:{}]
 set xrange [{}:{}]
 set yrange [0:{}]
 set key outside top horizontal
-{}splot 'spectrogram.dat' u 1:3:($4 > 0 ? $4 : 1e-30) w pm3d t '', \
-  '+' u 1:1:({}) w l lw 1.5 dt 2 lc rgb 'white' t '1X', \
-  '+' u 1:(0.5*$1):({}) w l lw 1.5 dt 4 lc rgb 'gray' t '0.5X'{}
-)", gnuplot_quote(title), gnuplot_quote(fmt::format("amplitude of {} (log scale)", analysis.channel)),
-      amplitude_max * 1e-4, amplitude_max, kPalette,
-      s.speeds_hz.front(), top_speed, f_max, marks, amplitude_max, amplitude_max, ring_plots);
+{}splot 'spectrogram.dat' u {}:3:($4 > 0 ? $4 : 1e-30) w pm3d t '', \
+  '+' u 1:({}):({}) w l lw 1.5 dt 2 lc rgb 'white' t '1X', \
+  '+' u 1:(0.5*{}):({}) w l lw 1.5 dt 4 lc rgb 'gray' t '0.5X'{}
+)", gnuplot_quote(title), over_time ? "'time [s]'" : "'shaft speed [Hz]'",
+      gnuplot_quote(fmt::format("amplitude of {} (log scale)", analysis.channel)), amplitude_max * 1e-4,
+      amplitude_max, kPalette, over_time ? s.times.front() : *low_speed, over_time ? s.times.back() : *top_speed,
+      f_max, marks, over_time ? 2 : 1, over_time ? fmt::format("{}", *top_speed) : "$1", amplitude_max,
+      over_time ? fmt::format("{}", *top_speed) : "$1", amplitude_max, over_time ? "" : ring_plots);
   render_plot(dir, "spectrogram", body);
 }
 

@@ -106,6 +106,7 @@ TEST(VerifyOnsets, VerifyRunupsAreSeededUnlessTheCaseSaysNo) {
   r.perturbation.given = true;  // [runup.perturbation] enabled = false
   r.perturbation.enabled = false;
   EXPECT_FALSE(verify_runup_spec(model, r).perturbation.enabled);
+  EXPECT_EQ(verify_runup_spec(model, r).atol, r.atol);  // unseeded: the case's numerics
 }
 
 // The Laval rotor: 2.5 kg at the disk, the massless journals perturbed; film clearance
