@@ -53,9 +53,10 @@ double interpolate(const std::vector<std::pair<double, double>>& points, double 
   return lo->second + (hi->second - lo->second) * (x - lo->first) / (hi->first - lo->first);
 }
 
-void compare_growth(const CampbellResult& campbell, const RunupAnalysis* analysis, VerifyResult& v) {
+using RealPart = std::vector<std::pair<double, double>>;  // critical_real_part's points
+
+void compare_growth(const RealPart& points, const RunupAnalysis* analysis, VerifyResult& v) {
   if (analysis == nullptr) return;
-  const auto points = critical_real_part(campbell);
   double squared_difference = 0.0, squared_linear = 0.0;
   for (const GrowthSample& s : analysis->growth.samples) {
     const double linear = interpolate(points, s.speed_hz);
@@ -70,8 +71,7 @@ void compare_growth(const CampbellResult& campbell, const RunupAnalysis* analysi
 // The time integral of max(Re lambda, 0) over the run-up's windows (trapezoids; speeds
 // below the Campbell range count as no growth; NaN when a window lies above the range, where
 // the linear analysis says nothing).
-double linear_growth_efolds(const CampbellResult& campbell, const RunupAnalysis& analysis) {
-  const auto points = critical_real_part(campbell);
+double linear_growth_efolds(const RealPart& points, const RunupAnalysis& analysis) {
   const Spectrogram& s = analysis.spectrogram;
   const auto rate = [&](std::size_t j) {
     const double r = interpolate(points, s.speeds_hz[j]);
@@ -150,8 +150,9 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
   v.threshold_relative_difference = relative(v.runup_speed_hz, v.linear_speed_hz);
   v.onsets_agree = v.linear_speed_hz || compared ? relative(compared, v.linear_speed_hz) <= options.tolerance
                                                  : true;  // neither has an onset
-  compare_growth(campbell, analysis, v);
-  if (v.linear_speed_hz && analysis) v.linear_growth_efolds = linear_growth_efolds(campbell, *analysis);
+  const RealPart points = critical_real_part(campbell);
+  compare_growth(points, analysis, v);
+  if (v.linear_speed_hz && analysis) v.linear_growth_efolds = linear_growth_efolds(points, *analysis);
   // Nothing to compare (no growth, or no linear value at its speeds) is left to the onsets;
   // the threshold comparison reports the growth rates without judging them.
   v.growth_agree = !growth || std::isnan(v.growth_difference) || v.growth_difference <= options.growth_tolerance;

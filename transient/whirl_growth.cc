@@ -67,8 +67,7 @@ double lobe_amplitude(const Spectrogram& s, int j, int peak) {
 // The onset of s = a (speed - onset) from ln A itself, without differentiating it:
 // ln A(t) = c + a (Phi(t) - onset t) with Phi the integral of the speed, a linear least-squares
 // fit of ln A on (1, Phi, t) over the windows [first, last), for any speed profile.
-void fit_onset(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peaks, int first, int last,
-               WhirlGrowth& g) {
+void fit_onset(const Spectrogram& s, const std::vector<double>& ln_a, int first, int last, WhirlGrowth& g) {
   const int n = last - first;
   Eigen::MatrixXd design(n, 3);
   Eigen::VectorXd log_a(n);
@@ -77,7 +76,7 @@ void fit_onset(const Spectrogram& s, const std::vector<SubsynchronousPeak>& peak
     if (j > first) phi += 0.5 * (s.speeds_hz[j] + s.speeds_hz[j - 1]) * (s.times[j] - s.times[j - 1]);
     const double t = s.times[j] - s.times[first];
     design.row(j - first) << 1.0, phi, t;
-    log_a(j - first) = std::log(lobe_amplitude(s, j, peaks[j].bin));
+    log_a(j - first) = ln_a[j - first];
   }
   const Eigen::Vector3d c = design.colPivHouseholderQr().solve(log_a);
   g.rate_slope = c(1);
@@ -116,6 +115,8 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
   if (peaks.empty() || !(g.floor < g.ceiling)) return g;
   const auto [first, last] = growth_windows(peaks, g.floor, g.ceiling);
   if (last - first < o.min_windows) return g;
+  std::vector<double> ln_a;  // ln A of the windows [first, last)
+  for (int j = first; j < last; ++j) ln_a.push_back(std::log(lobe_amplitude(s, j, peaks[j].bin)));
   // Centred slopes only: a one-sided one at the band's edges mixes in the seed's plateau.
   const double margin = o.slope_half_width - 1e-9;
   for (int j = first; j < last; ++j) {
@@ -124,7 +125,7 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
     for (int i = first; i < last; ++i)
       if (std::abs(s.times[i] - s.times[j]) <= o.slope_half_width + 1e-12) {
         t.push_back(s.times[i]);
-        log_a.push_back(std::log(lobe_amplitude(s, i, peaks[i].bin)));
+        log_a.push_back(ln_a[i - first]);
       }
     if (t.size() < 3) continue;
     g.samples.push_back({s.times[j], s.speeds_hz[j], peaks[j].frequency_hz, lobe_amplitude(s, j, peaks[j].bin),
@@ -136,7 +137,7 @@ WhirlGrowth measure_growth(const Spectrogram& s, const std::vector<Subsynchronou
     return g;
   }
   std::erase_if(g.samples, [&](const GrowthSample& x) { return x.time_s > s.times[end - 1]; });
-  fit_onset(s, peaks, first, end, g);
+  fit_onset(s, ln_a, first, end, g);
   // The onset precedes the growth it explains: a zero after the first growth window or
   // before the run's first window is an extrapolation the windows do not support.
   if (g.onset_speed_hz && !within(*g.onset_speed_hz, s.speeds_hz.front(), s.speeds_hz[first]))
