@@ -50,7 +50,7 @@ struct LavalCase {
   std::string left_bearing = laval_film_bearing();   // at journal_left
   std::string right_bearing = laval_film_bearing();  // at journal_right
   bool unbalance = true;  // 10e-6 kg m at the disk; false: free vibration only
-  std::string runup;      // keys of the [runup] table; empty: no [runup] table
+  std::string runup{};    // keys of the [runup] table; empty: no [runup] table
 };
 
 // The part of `text` from `from` (inclusive) to `to` (exclusive); a missing marker means the

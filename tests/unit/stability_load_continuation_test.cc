@@ -19,7 +19,7 @@ namespace {
 struct ModelProblem {
   double reach;
   double limit = 2.0;
-  std::vector<double> tried;
+  std::vector<double> tried{};
   LoadLevel operator()(double scale, const Eigen::VectorXd& start) {
     tried.push_back(scale);
     const bool ok = scale <= limit && std::abs(scale - start(0)) <= reach + 1e-15;

@@ -142,7 +142,9 @@ TEST(CyclesRigidRotor, RunDownWhirlsBelowTheOnsetDownToAboutTheFold) {
   double lowest_whirl = onset, after_fold = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < 1.5) continue;  // the hold at 200 Hz, the whirl growing
-    if (speed[i] > 1.01 * fold && speed[i] < onset) EXPECT_GT(eps[i], 0.5) << "no whirl at " << speed[i] << " Hz";
+    if (speed[i] > 1.01 * fold && speed[i] < onset) {
+      EXPECT_GT(eps[i], 0.5) << "no whirl at " << speed[i] << " Hz";
+    }
     if (eps[i] > 0.5) lowest_whirl = std::min(lowest_whirl, speed[i]);
     if (speed[i] < 0.95 * fold) after_fold = std::max(after_fold, eps[i]);
   }
