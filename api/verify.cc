@@ -86,9 +86,21 @@ Verification verify(const Case& c, const VerifyRequest& request) {
   std::vector<GrowthRateValue> growth;
   for (const GrowthComparison& g : v.growth_rates) growth.push_back({g.speed_hz, g.measured_per_s, g.linear_per_s});
   std::string json = verify_summary_json(spec.name, v, a.campbell.data().result, a.runup->result, analysis).dump(2);
-  return {to_string(v.status), v.agree, v.linear_speed_hz, v.runup_speed_hz, v.growth_onset_speed_hz,
-          v.linear_frequency_hz, v.runup_frequency_hz, optional_number(v.relative_difference),
-          v.options.tolerance, std::move(growth), a.campbell, RunupRecord(a.runup), std::move(json)};
+  return {.status = to_string(v.status),
+          .message = v.message,
+          .agree = v.agree,
+          .linear_onset_speed_hz = v.linear_speed_hz,
+          .runup_onset_speed_hz = v.runup_speed_hz,
+          .runup_growth_onset_speed_hz = v.growth_onset_speed_hz,
+          .linear_frequency_hz = v.linear_frequency_hz,
+          .runup_frequency_hz = v.runup_frequency_hz,
+          .relative_difference = optional_number(v.relative_difference),
+          .tolerance = v.options.tolerance,
+          .linear_growth_efolds = optional_number(v.linear_growth_efolds),
+          .growth_rates = std::move(growth),
+          .campbell = a.campbell,
+          .runup = RunupRecord(a.runup),
+          .json = std::move(json)};
 }
 
 }  // namespace whirl

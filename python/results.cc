@@ -118,6 +118,7 @@ void bind_runup_and_verify(py::module_& m) {
       .def("to_json", &RunupRecord::to_json, py::arg("indent") = 2, "The JSON of `whirl runup --json`.");
   py::class_<Verification>(m, "Verification", "Linear onset against run-up onset (whirl.verify).")
       .def_readonly("status", &Verification::status, "'agree', 'disagree', 'inconclusive', 'runup_interrupted', ...")
+      .def_readonly("message", &Verification::message, "Why inconclusive or what failed; '' when they agree.")
       .def_readonly("agree", &Verification::agree, "Both onsets within the tolerance, or neither found.")
       .def_readonly("linear_onset_speed_hz", &Verification::linear_onset_speed_hz, "Hz or None.")
       .def_readonly("runup_onset_speed_hz", &Verification::runup_onset_speed_hz,
@@ -138,6 +139,8 @@ void bind_runup_and_verify(py::module_& m) {
       .def_readonly("runup_frequency_hz", &Verification::runup_frequency_hz, "Hz or None.")
       .def_readonly("relative_difference", &Verification::relative_difference, "|runup - linear| / linear of the onset [verify].onset compares, or None.")
       .def_readonly("tolerance", &Verification::tolerance, "[verify].tolerance.")
+      .def_readonly("linear_growth_efolds", &Verification::linear_growth_efolds,
+                    "e-folds of growth the linear analysis predicts over the run-up, or None.")
       .def_readonly("campbell", &Verification::campbell, "The Campbell sweep.")
       .def_readonly("runup", &Verification::runup, "The run-up.")
       .def("to_json", &Verification::to_json, "The JSON of `whirl verify --json`.");

@@ -22,9 +22,9 @@ struct GrowthRateValue {
 };
 
 struct Verification {
-  // "agree", "disagree", "inconclusive", "runup_interrupted", "runup_failed", "campbell_failed";
-  // why inconclusive or what failed: to_json()'s "message".
+  // "agree", "disagree", "inconclusive", "runup_interrupted", "runup_failed", "campbell_failed".
   std::string status;
+  std::string message;  // why inconclusive or what failed; empty when the analyses agree
   bool agree = false;
   // runup_onset: where the whirl passes the threshold; runup_growth_onset: where its measured
   // growth rate crosses zero (lag-free).
@@ -32,6 +32,9 @@ struct Verification {
   std::optional<double> linear_frequency_hz, runup_frequency_hz;
   std::optional<double> relative_difference;  // of the onset [verify].onset compares
   double tolerance = 0.0;                     // [verify].tolerance
+  // The e-folds of growth the linear analysis predicts over the run-up (integral of
+  // max(Re lambda, 0) dt; under 5 without a whirl: inconclusive); none above the sweep's range.
+  std::optional<double> linear_growth_efolds;
   std::vector<GrowthRateValue> growth_rates;
   CampbellDiagram campbell;
   RunupRecord runup;

@@ -105,4 +105,6 @@ def test_verify_equals_cli(whirl):
     assert mine == cli
     assert result.linear_onset_speed_hz == cli["linear_onset_speed_hz"]
     assert result.agree == cli["agree"]
+    assert result.message == cli["message"]
+    assert result.linear_growth_efolds == cli["linear_growth_efolds"]
     assert result.campbell.onset.speed_hz == cli["campbell"]["onset"]["speed_hz"]
