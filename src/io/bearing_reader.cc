@@ -139,6 +139,9 @@ class BearingParts {
         film.supply.push_back(*zone);
       }
     }
+    // Unstated: the gap grid, whose nodes follow the journal, so that the cavitation boundary
+    // does not snap from node to node as the journal moves (docs/case-format.md, phi_grid).
+    if (!s.has("phi_grid") && film.supply.empty()) film.phi_grid = PhiGridKind::kGap;
     if (film.phi_grid == PhiGridKind::kGap && !film.supply.empty()) {
       // The gap grid's nodes move with the journal; supply-zone cut cells would change per state.
       s.bad(*s.get("phi_grid"), "phi_grid",

@@ -469,7 +469,14 @@ TEST(CaseReader, UnknownEnumListsTheValidNames) {
 // --set, a misspelt name lists the valid ones, and supply zones refuse it.
 TEST(CaseReader, PhiGridKey) {
   const std::string reynolds = kSmallCase + "model = \"reynolds\"\n";
-  EXPECT_EQ(read_case_string(reynolds, "case.toml", {}).bearings[0].film.phi_grid,
+  // Unstated: gap, or uniform where supply zones fix the cells.
+  EXPECT_EQ(read_case_string(reynolds, "case.toml", {}).bearings[0].film.phi_grid, PhiGridKind::kGap);
+  EXPECT_EQ(read_case_string(reynolds + "[[bearings.film.supply]]\nphi_deg = [-20, 20]\npressure = \"2 bar\"\n",
+                             "case.toml", {})
+                .bearings[0].film.phi_grid,
+            PhiGridKind::kUniform);
+  EXPECT_EQ(read_case_string(reynolds, "case.toml", {"bearings.0.film.phi_grid=\"uniform\""})
+                .bearings[0].film.phi_grid,
             PhiGridKind::kUniform);
   EXPECT_EQ(read_case_string(reynolds + "phi_grid = \"gap\"\n", "case.toml", {})
                 .bearings[0].film.phi_grid,
