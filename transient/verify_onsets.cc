@@ -66,6 +66,31 @@ void compare_growth(const RealPart& points, const RunupAnalysis* analysis, Verif
     squared_linear += linear * linear;
   }
   if (squared_linear > 0.0) v.growth_difference = std::sqrt(squared_difference / squared_linear);
+  if (v.growth_rates.empty()) return;
+  double offset = 0.0;
+  for (const GrowthComparison& g : v.growth_rates) offset += g.measured_per_s - g.linear_per_s;
+  v.growth_offset = offset / static_cast<double>(v.growth_rates.size());
+}
+
+// The lag-free onset anchored on the damping map: below the lowest measured rate, the nearest
+// speed where Re lambda + growth_offset turns from <= 0 to > 0 (linear between the sweep's
+// points). The rates lie tens of Hz above the onset where the whirl first clears 20x the seed;
+// a straight line through them extrapolates their errors (2 % in the rates, -6 % in the onset
+// of a 25 kg rigid rotor), the map's shape carries them over as offset / slope at its zero.
+std::optional<double> anchored_onset(const RealPart& points, const VerifyResult& v) {
+  if (v.growth_rates.empty() || std::isnan(v.growth_offset)) return std::nullopt;
+  double hi = v.growth_rates.front().speed_hz;
+  for (const GrowthComparison& g : v.growth_rates) hi = std::min(hi, g.speed_hz);
+  double shifted_hi = interpolate(points, hi) + v.growth_offset;
+  if (!(shifted_hi > 0.0)) return std::nullopt;
+  for (auto p = points.rbegin(); p != points.rend(); ++p) {
+    if (p->first >= hi) continue;
+    const double shifted = p->second + v.growth_offset;
+    if (shifted <= 0.0) return p->first - shifted * (hi - p->first) / (shifted_hi - shifted);
+    hi = p->first;
+    shifted_hi = shifted;
+  }
+  return std::nullopt;  // the shifted map grows down to the sweep's first speed
 }
 
 // The time integral of max(Re lambda, 0) over the run-up's windows (trapezoids; speeds
@@ -142,16 +167,18 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
       v.runup_speed_hz = e->speed_hz;
       v.runup_frequency_hz = e->frequency_hz;
     }
-    v.growth_onset_speed_hz = analysis->growth.onset_speed_hz;
+    v.growth_line_onset_speed_hz = analysis->growth.onset_speed_hz;
   }
+  const RealPart points = critical_real_part(campbell);
+  compare_growth(points, analysis, v);
+  const std::optional<double> anchored = anchored_onset(points, v);
+  v.growth_onset_speed_hz = anchored ? anchored : v.growth_line_onset_speed_hz;
   const bool growth = options.onset == VerifyOnset::kGrowth;
   const std::optional<double>& compared = growth ? v.growth_onset_speed_hz : v.runup_speed_hz;
   v.relative_difference = relative(v.growth_onset_speed_hz, v.linear_speed_hz);
   v.threshold_relative_difference = relative(v.runup_speed_hz, v.linear_speed_hz);
   v.onsets_agree = v.linear_speed_hz || compared ? relative(compared, v.linear_speed_hz) <= options.tolerance
                                                  : true;  // neither has an onset
-  const RealPart points = critical_real_part(campbell);
-  compare_growth(points, analysis, v);
   if (v.linear_speed_hz && analysis) v.linear_growth_efolds = linear_growth_efolds(points, *analysis);
   // Nothing to compare (no growth, or no linear value at its speeds) is left to the onsets;
   // the threshold comparison reports the growth rates without judging them.

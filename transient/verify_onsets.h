@@ -1,9 +1,12 @@
 // The verify comparison (docs/design.md §4.10): does the linear analysis (a Campbell sweep)
 // match the subsynchronous whirl of the nonlinear run-up? Two checks: the lag-free onset,
-// where the run-up's measured growth rate crosses zero (whirl_growth.h), against the linear
-// onset; and the measured growth rates against Re lambda of the critical mode at the same
-// speeds. The threshold-crossing onset is reported beside them. It takes the results of
-// both analyses; `whirl verify` and `whirl screen --verify-top` run them.
+// where the run-up's measured growth rate crosses zero, against the linear onset; and the
+// measured growth rates against Re lambda of the critical mode at the same speeds. The
+// lag-free onset is the zero of Re lambda + the rates' mean offset from it (the damping map's
+// shape carries the rates down to their zero); without rates in the sweep's range, the zero
+// of the straight line fitted to them (whirl_growth.h). The threshold-crossing onset is
+// reported beside them. It takes the results of both analyses; `whirl verify` and
+// `whirl screen --verify-top` run them.
 #pragma once
 
 #include <limits>
@@ -45,6 +48,12 @@ struct VerifyResult {
   // run-up's threshold crossing (lags the linear one), and the run-up's lag-free one.
   std::optional<double> linear_speed_hz, linear_frequency_hz, runup_speed_hz, runup_frequency_hz;
   std::optional<double> growth_onset_speed_hz;
+  // The zero of the straight rate line measure_growth fits to ln A alone (reported; the
+  // lag-free onset where no rate lies in the sweep's range).
+  std::optional<double> growth_line_onset_speed_hz;
+  // Mean of measured - linear over growth_rates, 1/s: the shift of the damping map whose zero
+  // is the anchored lag-free onset (NaN without growth rates).
+  double growth_offset = std::numeric_limits<double>::quiet_NaN();
   // |growth onset - linear| / linear where both onsets exist, else NaN; the same for the
   // threshold-crossing onset (reported, not compared).
   double relative_difference = std::numeric_limits<double>::quiet_NaN();

@@ -5,9 +5,11 @@
 // growth is linear: above floor_factor x the seed level (the median peak before the whirl
 // first passes the ceiling, which the seeding perturbation sets) and below ceiling x the film
 // clearance, before the whirl first passes the ceiling, and on a rising speed up to half a
-// slope width after the largest rate (a whirl that saturates below the ceiling). The lag-free onset is the zero of
-// s = a (speed - onset) fitted to those windows through ln A itself:
-// ln A = c + a (integral of speed dt - onset t), linear in (c, a, a onset).
+// slope width after the largest rate (a whirl that saturates below the ceiling). The rate
+// line's zero is that of s = a (speed - onset) fitted to those windows through ln A itself:
+// ln A = c + a (integral of speed dt - onset t), linear in (c, a, a onset); verify takes its
+// lag-free onset along the damping map instead where it has Re lambda at the rates
+// (verify_onsets.h).
 #pragma once
 
 #include <optional>

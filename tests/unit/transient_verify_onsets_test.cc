@@ -1,8 +1,9 @@
 // Unit tests of compare_onsets (transient/verify_onsets.h): the lag-free (growth) onset
 // agreeing within the tolerance, disagreeing beyond it, no onset on either side, one onset
 // missing, no whirl in a run too short to show one (inconclusive), the growth rates against
-// Re lambda interpolated on the sweep, the verify run-up's perturbation, and the order of the statuses (run-up interrupted or failed before a failed
-// Campbell sweep).
+// Re lambda interpolated on the sweep, the lag-free onset carried down a curved damping map
+// from rates far above it, the verify run-up's perturbation, and the order of the statuses
+// (run-up interrupted or failed before a failed Campbell sweep).
 #include "transient/verify_onsets.h"
 
 #include "model/model.h"
@@ -63,7 +64,8 @@ TEST(VerifyOnsets, OnsetsWithinTheToleranceAgree) {
   EXPECT_TRUE(v.agree);
   EXPECT_DOUBLE_EQ(v.relative_difference, 0.05);  // the growth onset, 210 Hz
   EXPECT_DOUBLE_EQ(v.threshold_relative_difference, 0.1);
-  EXPECT_EQ(*v.growth_onset_speed_hz, 210.0);
+  EXPECT_EQ(*v.growth_onset_speed_hz, 210.0);  // no rates in the sweep: the line's zero
+  EXPECT_EQ(*v.growth_line_onset_speed_hz, 210.0);
   EXPECT_EQ(*v.linear_speed_hz, 200.0);
   EXPECT_EQ(*v.linear_frequency_hz, 95.0);
   EXPECT_EQ(*v.runup_speed_hz, 220.0);
@@ -91,12 +93,46 @@ TEST(VerifyOnsets, GrowthRatesAreComparedWithReLambdaAtTheSameSpeeds) {
   EXPECT_DOUBLE_EQ(v.growth_rates[0].linear_per_s, 25.0);
   EXPECT_DOUBLE_EQ(v.growth_rates[0].measured_per_s, 27.5);
   EXPECT_NEAR(v.growth_difference, 0.1, 1e-12);
+  // The lag-free onset: the map shifted by the rates' offset, 0.5 (speed - 200) + 2.5 = 0.
+  EXPECT_NEAR(v.growth_offset, 2.5, 1e-12);
+  ASSERT_TRUE(v.growth_onset_speed_hz);
+  EXPECT_NEAR(*v.growth_onset_speed_hz, 195.0, 1e-9);
+  EXPECT_EQ(*v.growth_line_onset_speed_hz, 200.0);
   EXPECT_TRUE(v.agree);
   o.growth_tolerance = 0.05;
   v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, o);
   EXPECT_TRUE(v.onsets_agree);
   EXPECT_FALSE(v.growth_agree);
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
+}
+
+// A curved damping map, Re lambda = 0.5 x - 0.004 x^2 with x = speed - 200 Hz, on a 5 Hz grid,
+// and rates 0.5 1/s above it from 240 to 260 Hz, where the map's slope has fallen to a fifth:
+// a straight line through the rates (15.5 1/s at 250 Hz, slope 0.1) crosses zero near 95 Hz,
+// the shifted map at the zero of 0.5 x - 0.004 x^2 + 0.5, x = -0.9925 (the grid's chords
+// move it by about 0.03 Hz).
+TEST(VerifyOnsets, LagFreeOnsetFollowsTheDampingMapFromRatesFarAboveIt) {
+  const auto map = [](double speed) { return 0.5 * (speed - 200.0) - 0.004 * (speed - 200.0) * (speed - 200.0); };
+  CampbellResult c = sweep_with_onset(200.0, 95.0);
+  c.speeds_hz.clear();
+  c.modes[0].real_part.clear();
+  c.modes[0].damping_ratio.clear();
+  for (double speed = 150.0; speed <= 300.0; speed += 5.0) {
+    c.speeds_hz.push_back(speed);
+    c.modes[0].real_part.push_back(map(speed));
+    c.modes[0].damping_ratio.push_back(-0.01 * map(speed));
+  }
+  c.status.resize(c.speeds_hz.size());
+  RunupAnalysis a = analysis_with_onset(270.0, 100.0);
+  a.growth.onset_speed_hz = 95.0;  // the line's zero
+  for (double speed = 240.0; speed <= 260.0; speed += 2.0) a.growth.samples.push_back({0.0, speed, 100.0, 1e-6, map(speed) + 0.5});
+  const VerifyResult v = compare_onsets(c, RunupResult{}, &a, tolerance(0.05));
+  EXPECT_NEAR(v.growth_offset, 0.5, 0.02);  // the map's chords at the rates: under 0.025 1/s
+  ASSERT_TRUE(v.growth_onset_speed_hz);
+  const double x = (0.5 - std::sqrt(0.25 + 4 * 0.004 * 0.5)) / (2 * 0.004);
+  EXPECT_NEAR(*v.growth_onset_speed_hz, 200.0 + x, 0.1);
+  EXPECT_EQ(*v.growth_line_onset_speed_hz, 95.0);
+  EXPECT_EQ(v.status, VerifyStatus::kAgree);
 }
 
 TEST(VerifyOnsets, VerifyRunupsAreSeededUnlessTheCaseSaysNo) {

@@ -6,7 +6,9 @@
 // for the forward mode (the principal root), unstable from Omega = c omega_n / q (503.3 Hz).
 // The run-up is a linear ramp through the onset with the default seeding perturbation at the
 // disk; its measured growth rate must be Re lambda within 2 % where the seed's share is
-// under 1 %, and its lag-free onset c omega_n / q within 1 %.
+// under 1 %, and its lag-free onset c omega_n / q within 1 %: both the zero of the straight
+// rate line (whirl_growth.h) and verify's, the model's damping map from whirl's Campbell sweep
+// shifted by the rates' offset (verify_onsets.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +19,10 @@
 #include "support/cli_run.h"
 #include "support/runup_options.h"
 #include "transient/onset_detection.h"
+#include "stability/campbell.h"
 #include "transient/runup.h"
+#include "transient/steady_state_linearizer.h"
+#include "transient/verify_onsets.h"
 #include "transient/whirl_growth.h"
 
 namespace whirl {
@@ -67,6 +72,20 @@ TEST(JeffcottRunupGrowth, GrowthRateIsReLambdaAndOnsetIsCOmegaNOverQ) {
   ASSERT_TRUE(growth.onset_speed_hz);
   // The target; measured 499.8 Hz (-0.7 %) with the growth band from 20x the seed.
   EXPECT_NEAR(*growth.onset_speed_hz, onset_hz, 0.01 * onset_hz);
+
+  CampbellOptions c;
+  c.speeds_hz = spec.campbell.speeds_hz;
+  c.modal.modes = spec.campbell.modes;
+  const CampbellResult campbell = run_campbell(make_linearizer(model, linearizer_options(spec.campbell)), c);
+  RunupAnalysis analysis;
+  analysis.spectrogram = s;
+  analysis.growth = growth;
+  const VerifyResult v = compare_onsets(campbell, r, &analysis, VerifyOptions{});
+  ASSERT_TRUE(v.linear_speed_hz && v.growth_onset_speed_hz) << "linear or lag-free onset missing";
+  EXPECT_NEAR(*v.linear_speed_hz, onset_hz, 1e-6 * onset_hz);
+  EXPECT_GE(v.growth_rates.size(), 3u);
+  EXPECT_NEAR(*v.growth_onset_speed_hz, onset_hz, 0.01 * onset_hz);
+  EXPECT_EQ(v.status, VerifyStatus::kAgree);
 }
 
 }  // namespace
