@@ -114,6 +114,86 @@ double relative(const std::optional<double>& x, const std::optional<double>& ref
   return x && reference ? std::abs(*x - *reference) / *reference : std::nan("");
 }
 
+
+// Why a completed run-up and sweep cannot be compared, else empty: a falling speed, a run
+// that ends before its whirl can show (fewer than kVisibleEfolds by Re lambda), or a whirl
+// without windows of exponential growth where the lag-free onset is compared.
+std::string inconclusive_reason(const RunupAnalysis& analysis, const VerifyResult& v) {
+  const Spectrogram& s = analysis.spectrogram;
+  const double first = s.speeds_hz.empty() ? 0.0 : s.speeds_hz.front();
+  const double last = s.speeds_hz.empty() ? 0.0 : s.speeds_hz.back();
+  if (last < first)
+    return fmt::format("the run-up's speed falls from {:.1f} to {:.1f} Hz: verify measures the onset on a rising "
+                       "speed (a run-down shows the hysteresis of a subcritical onset: whirl cycles --runup)",
+                       first, last);
+  if (v.linear_speed_hz && !v.runup_speed_hz && !v.growth_onset_speed_hz &&
+      v.linear_growth_efolds < kVisibleEfolds)
+    return fmt::format("the run-up's last window is at {:.1f} Hz; by the linear analysis (onset {:.1f} Hz) its "
+                       "whirl grows {:.1f} e-folds up to there, fewer than the {:.0f} a measurable onset needs: "
+                       "extend the run-up past the onset (runup.speed_end, runup.duration)",
+                       last, *v.linear_speed_hz, v.linear_growth_efolds, kVisibleEfolds);
+  if (v.options.onset == VerifyOnset::kGrowth && v.runup_speed_hz && !v.growth_onset_speed_hz)
+    return fmt::format("the run-up whirls (threshold onset {:.1f} Hz) but no window grows exponentially between "
+                       "20 x the seed and 0.1 of the clearance, so it has no lag-free onset: a slower ramp "
+                       "gives such windows, or [verify] onset = \"threshold\" compares the threshold onset",
+                       *v.runup_speed_hz);
+  return "";
+}
+
+// What disagrees: the onsets (or which analysis found none) and the growth rates.
+std::string disagreement(const VerifyResult& v, const RunupAnalysis* analysis) {
+  std::vector<std::string> parts;
+  const std::optional<double>& compared =
+      v.options.onset == VerifyOnset::kGrowth ? v.growth_onset_speed_hz : v.runup_speed_hz;
+  const char* which = v.options.onset == VerifyOnset::kGrowth ? "lag-free" : "threshold";
+  if (!v.onsets_agree) {
+    if (compared && v.linear_speed_hz)
+      parts.push_back(fmt::format("the run-up's {} onset {:.1f} Hz differs from the linear {:.1f} Hz by {:.1f} %, "
+                                  "more than the tolerance {:.1f} %",
+                                  which, *compared, *v.linear_speed_hz,
+                                  100.0 * std::abs(*compared - *v.linear_speed_hz) / *v.linear_speed_hz,
+                                  100.0 * v.options.tolerance));
+    else if (compared)
+      parts.push_back(fmt::format("the run-up's {} onset is {:.1f} Hz; the linear analysis finds no onset in its "
+                                  "speeds", which, *compared));
+    else
+      parts.push_back(fmt::format("the linear onset is {:.1f} Hz (by Re lambda {:.1f} e-folds of growth over the "
+                                  "run-up, up to {:.1f} Hz) but the run-up shows no whirl",
+                                  *v.linear_speed_hz, v.linear_growth_efolds,
+                                  analysis && !analysis->spectrogram.speeds_hz.empty()
+                                      ? analysis->spectrogram.speeds_hz.back() : 0.0));
+  }
+  if (!v.growth_agree)
+    parts.push_back(fmt::format("the measured growth rates differ from Re lambda by {:.2f} (RMS, relative), more "
+                                "than growth_tolerance {:.2f}", v.growth_difference, v.options.growth_tolerance));
+  std::string message;
+  for (const std::string& p : parts) message += (message.empty() ? "" : "; ") + p;
+  return message;
+}
+
+// The status and its message, by the runs' outcomes and the comparison in v.
+void judge(const CampbellResult& campbell, const RunupResult& runup, const RunupAnalysis* analysis,
+           VerifyResult& v) {
+  if (runup.status == RunupStatus::kInterrupted) {
+    v.status = VerifyStatus::kRunupInterrupted;
+    v.message = runup.message;
+  } else if (runup.status != RunupStatus::kCompleted) {
+    v.status = VerifyStatus::kRunupFailed;
+    v.message = runup.message;
+  } else if (!campbell.ok()) {
+    v.status = VerifyStatus::kCampbellFailed;
+    v.message = campbell_failure(campbell);
+  } else if (v.agree) {
+    v.status = VerifyStatus::kAgree;
+  } else if (std::string reason = analysis ? inconclusive_reason(*analysis, v) : ""; !reason.empty()) {
+    v.status = VerifyStatus::kInconclusive;
+    v.message = std::move(reason);
+  } else {
+    v.status = VerifyStatus::kDisagree;
+    v.message = disagreement(v, analysis);
+  }
+}
+
 }  // namespace
 
 const char* to_string(VerifyStatus status) {
@@ -184,27 +264,7 @@ VerifyResult compare_onsets(const CampbellResult& campbell, const RunupResult& r
   // the threshold comparison reports the growth rates without judging them.
   v.growth_agree = !growth || std::isnan(v.growth_difference) || v.growth_difference <= options.growth_tolerance;
   v.agree = v.onsets_agree && v.growth_agree;
-  if (runup.status == RunupStatus::kInterrupted) {
-    v.status = VerifyStatus::kRunupInterrupted;
-    v.message = runup.message;
-  } else if (runup.status != RunupStatus::kCompleted) {
-    v.status = VerifyStatus::kRunupFailed;
-    v.message = runup.message;
-  } else if (!campbell.ok()) {
-    v.status = VerifyStatus::kCampbellFailed;
-    v.message = campbell_failure(campbell);
-  } else if (v.linear_speed_hz && !v.runup_speed_hz && !v.growth_onset_speed_hz && analysis &&
-             v.linear_growth_efolds < kVisibleEfolds) {
-    v.status = VerifyStatus::kInconclusive;
-    const Spectrogram& s = analysis->spectrogram;
-    v.message = fmt::format("the run-up's last window is at {:.1f} Hz; by the linear analysis (onset {:.1f} Hz) its whirl grows "
-                            "{:.1f} e-folds up to there, fewer than the {:.0f} a measurable onset needs: extend the "
-                            "run-up past the onset (runup.speed_end, runup.duration)",
-                            s.speeds_hz.empty() ? 0.0 : s.speeds_hz.back(), *v.linear_speed_hz,
-                            v.linear_growth_efolds, kVisibleEfolds);
-  } else {
-    v.status = v.agree ? VerifyStatus::kAgree : VerifyStatus::kDisagree;
-  }
+  judge(campbell, runup, analysis, v);
   return v;
 }
 

@@ -1,6 +1,7 @@
 // Unit tests of compare_onsets (transient/verify_onsets.h): the lag-free (growth) onset
 // agreeing within the tolerance, disagreeing beyond it, no onset on either side, one onset
-// missing, no whirl in a run too short to show one (inconclusive), the growth rates against
+// missing, no whirl in a run too short to show one, a whirl without growth windows and a
+// run-down (inconclusive), the messages, the growth rates against
 // Re lambda interpolated on the sweep, the lag-free onset carried down a curved damping map
 // from rates far above it, the verify run-up's perturbation, and the order of the statuses
 // (run-up interrupted or failed before a failed Campbell sweep).
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace whirl {
@@ -79,6 +81,10 @@ TEST(VerifyOnsets, OnsetsBeyondTheToleranceDisagree) {
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
   EXPECT_FALSE(v.agree);
   EXPECT_FALSE(v.onsets_agree);
+  EXPECT_NE(v.message.find("lag-free onset 210.0 Hz differs from the linear 200.0 Hz by 5.0 %, more than the "
+                           "tolerance 4.0 %"),
+            std::string::npos)
+      << v.message;
 }
 
 TEST(VerifyOnsets, GrowthRatesAreComparedWithReLambdaAtTheSameSpeeds) {
@@ -172,11 +178,26 @@ TEST(VerifyOnsets, NoOnsetOnEitherSideAgrees) {
 }
 
 TEST(VerifyOnsets, AnOnsetOnOneSideOnlyDisagrees) {
-  RunupAnalysis a = analysis_with_onset(220.0, 100.0);
-  a.growth.onset_speed_hz.reset();  // a threshold onset alone does not count
-  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.15));
+  const RunupAnalysis a = analysis_with_onset(220.0, 100.0);
+  CampbellResult stable = sweep_with_onset(200.0, 95.0);
+  stable.onset.reset();
+  stable.crossings.clear();
+  for (double& r : stable.modes[0].real_part) r = -std::abs(r) - 1.0;
+  const VerifyResult v = compare_onsets(stable, RunupResult{}, &a, tolerance(0.15));
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
   EXPECT_TRUE(std::isnan(v.relative_difference));
+  EXPECT_NE(v.message.find("lag-free onset is 210.0 Hz; the linear analysis finds no onset"), std::string::npos)
+      << v.message;
+}
+
+// A threshold onset alone does not give the lag-free onset: nothing to compare.
+TEST(VerifyOnsets, AWhirlWithoutGrowthWindowsIsInconclusive) {
+  RunupAnalysis a = analysis_with_onset(220.0, 100.0);
+  a.growth.onset_speed_hz.reset();
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.15));
+  EXPECT_EQ(v.status, VerifyStatus::kInconclusive);
+  EXPECT_NE(v.message.find("threshold onset 220.0 Hz"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("slower ramp"), std::string::npos) << v.message;
 }
 
 // A run-up without any whirl: windows every 0.1 s at 100 + 10 t Hz up to end_hz.
@@ -205,6 +226,16 @@ TEST(VerifyOnsets, NoWhirlInARunWellPastTheOnsetDisagrees) {
   const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.05));
   EXPECT_EQ(v.status, VerifyStatus::kDisagree);
   EXPECT_NEAR(v.linear_growth_efolds, 900.0 / 40.0, 1e-9);
+  EXPECT_NE(v.message.find("the run-up shows no whirl"), std::string::npos) << v.message;
+}
+
+TEST(VerifyOnsets, ARunDownIsInconclusive) {
+  RunupAnalysis a = analysis_with_onset(220.0, 100.0);
+  a.spectrogram = quiet_run_to(230.0).spectrogram;
+  std::reverse(a.spectrogram.speeds_hz.begin(), a.spectrogram.speeds_hz.end());
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.01));
+  EXPECT_EQ(v.status, VerifyStatus::kInconclusive);
+  EXPECT_NE(v.message.find("falls from 230.0 to 100.0 Hz"), std::string::npos) << v.message;
 }
 
 TEST(VerifyOnsets, RunupStatusComesBeforeTheCampbellSweepsAndKeepsTheComparison) {
