@@ -20,6 +20,7 @@ nlohmann::json multiplier_json(std::complex<double> mu) {
 nlohmann::json cycle_json(const WhirlCycle& c) {
   nlohmann::json j{{"speed_hz", c.speed_hz}, {"status", to_string(c.status)}};
   if (!c.message.empty()) j["message"] = c.message;
+  if (!c.frequencies_hz.empty()) j["frequencies_hz"] = c.frequencies_hz;
   if (c.status != CycleStatus::kConverged) {
     for (const char* key : {"period_s", "whirl_frequency_hz", "stable"}) j[key] = nullptr;
     j["max_eps"] = nlohmann::json::object();
@@ -35,6 +36,7 @@ nlohmann::json cycle_json(const WhirlCycle& c) {
   for (double e : c.floquet.exponents) j["floquet_exponents_per_s"].push_back(number(e));
   j["trivial_multiplier"] = multiplier_json(c.floquet.trivial);
   j["trivial_multiplier_distance"] = number(c.floquet.trivial_distance);
+  j["flow_direction_error"] = number(c.flow_direction_error);
   j["stable"] = c.stable;
   j["newton_iterations"] = c.newton_iterations;
   return j;
@@ -74,7 +76,7 @@ CycleOptions cycle_options(const CyclesRequest& request) {
   options.stop = request.stop;
   if (request.progress)
     options.progress = [progress = request.progress](const CycleProgress& p) {
-      progress({p.stage, p.speed_hz, p.done, p.total});
+      progress({p.stage, p.speed_hz, p.done, p.total, p.iteration});
     };
   return options;
 }

@@ -80,8 +80,10 @@ class Shooter {
   // Newton iterations from the evaluated start until converged, out of iterations or failed.
   void iterate(PeriodicOrbit& orbit, Iterate& it) {
     for (orbit.iterations = 0;; ++orbit.iterations) {
+      iteration_ = orbit.iterations;
+      integration_ = 1;  // the residual at this iterate is evaluated
       try {
-        orbit.monodromy = monodromy(it);
+        orbit.monodromy = monodromy(it, options_.difference_step);
       } catch (const FlowError& e) {
         orbit.status = ShootingStatus::kFailed;
         orbit.message = fmt::format("the flow failed in the monodromy's differences: {}", e.what());
@@ -93,6 +95,8 @@ class Shooter {
         orbit.status = motion < options_.equilibrium_motion ? ShootingStatus::kEquilibrium : ShootingStatus::kConverged;
         if (orbit.status == ShootingStatus::kEquilibrium)
           orbit.message = fmt::format("converged onto an equilibrium (motion {:.3g} of scale per period)", motion);
+        else
+          refine_monodromy(orbit, it);
         break;
       }
       if (orbit.iterations >= options_.max_iterations) {
@@ -118,6 +122,7 @@ class Shooter {
   // The flow from x0 over period, unless the stop flag is set.
   void advance(const Eigen::VectorXd& x0, double period, Eigen::VectorXd& x_end, Eigen::VectorXd& rate_end) {
     if (options_.stop && options_.stop->load()) throw Interrupted{};
+    if (options_.progress) options_.progress(iteration_, integration_++, n_ + 1);
     flow_.advance(x0, period, x_end, rate_end);
   }
 
@@ -127,13 +132,14 @@ class Shooter {
     it.residual = (it.x_end - it.x0).cwiseQuotient(scale_);
   }
 
-  // Forward differences of x(T) in each component of x(0); a backward one where the forward
-  // step leaves the flow's domain (e.g. closes a film near eps = 1).
-  Eigen::MatrixXd monodromy(const Iterate& it) {
+  // Differences of x(T) in each component of x(0) with steps `step` of scale, forward
+  // (direction +1) or backward (-1); the other one where the step leaves the flow's domain
+  // (e.g. closes a film near eps = 1).
+  Eigen::MatrixXd monodromy(const Iterate& it, double step, double direction = 1.0) {
     Eigen::MatrixXd m(n_, n_);
     Eigen::VectorXd x = it.x0, x_end, rate;
     for (int j = 0; j < n_; ++j) {
-      const double h = options_.difference_step * scale_(j);
+      const double h = direction * step * scale_(j);
       try {
         x(j) = it.x0(j) + h;
         advance(x, it.period, x_end, rate);
@@ -146,6 +152,31 @@ class Shooter {
       x(j) = it.x0(j);
     }
     return m;
+  }
+
+  // |M f - f| / |f| in scaled units, f the flow's direction at the orbit: 0 for an exact
+  // monodromy (f is the trivial multiplier's eigenvector).
+  double flow_direction_error(const Eigen::MatrixXd& m, const Iterate& it) const {
+    const Eigen::VectorXd f = it.rate_end.cwiseQuotient(scale_);
+    const Eigen::VectorXd mf = (m * it.rate_end).cwiseQuotient(scale_);
+    return (mf - f).norm() / f.norm();
+  }
+
+  // The converged orbit's monodromy, for its multipliers: where the Newton iteration's forward
+  // differences fail the flow-direction check, central differences at floquet_step, kept when
+  // they pass it better (a failed integration keeps the forward ones).
+  void refine_monodromy(PeriodicOrbit& orbit, const Iterate& it) {
+    orbit.flow_direction_error = flow_direction_error(orbit.monodromy, it);
+    if (!(options_.floquet_step > 0.0) || orbit.flow_direction_error <= options_.floquet_check) return;
+    ++iteration_;
+    integration_ = 1;
+    try {
+      const Eigen::MatrixXd central =
+          0.5 * (monodromy(it, options_.floquet_step, 1.0) + monodromy(it, options_.floquet_step, -1.0));
+      const double error = flow_direction_error(central, it);
+      if (error < orbit.flow_direction_error) orbit.monodromy = central, orbit.flow_direction_error = error;
+    } catch (const FlowError&) {
+    }
   }
 
   // The Newton step in scaled unknowns: free components / scale, dT / T, dp / |p|.
@@ -210,6 +241,7 @@ class Shooter {
   Eigen::VectorXd scale_;
   int n_;
   std::vector<int> free_;
+  int iteration_ = 0, integration_ = 0;  // for progress
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <complex>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -50,6 +51,12 @@ struct ShootingOptions {
   // Forward-difference step of the monodromy, relative to scale (and of the parameter,
   // relative to |parameter|): near the square root of the flow's relative accuracy.
   double difference_step = 1e-5;
+  // The converged orbit's monodromy (its Floquet multipliers): when its flow direction f
+  // fails |M f - f| <= floquet_check |f| (scaled), central differences at floquet_step
+  // (relative to scale; 2 n more integrations; 0: never) replace it if they pass better.
+  // Integration noise over a small forward step moves multipliers clustered near 1.
+  double floquet_check = 1e-3;
+  double floquet_step = 0.0;
   // Largest Newton step in units of scale (longer steps are shortened to it).
   double max_step = 0.5;
   int step_halvings = 4;  // retries with half the step when the flow fails
@@ -59,6 +66,9 @@ struct ShootingOptions {
   // Checked before each integration of the flow: when set, the shooting returns
   // kInterrupted with its last iterate.
   const std::atomic<bool>* stop = nullptr;
+  // Called before each integration of the flow: the Newton iteration (0 for the start) and
+  // the integration within it (of n + 1: the residual, then one per monodromy column).
+  std::function<void(int iteration, int integration, int integrations)> progress;
 };
 
 // kEquilibrium: Newton closed x(T) = x(0) at a rest point of the flow (it does so for any
@@ -76,6 +86,8 @@ struct PeriodicOrbit {
   Eigen::MatrixXd monodromy;  // dx(T)/dx(0) at x0 (at the last iterate when not converged)
   int iterations = 0;
   double residual = 0.0;  // max |x(T) - x(0)| / scale at x0
+  // |M f - f| / |f| (scaled) of the converged monodromy, f the flow's direction: its accuracy.
+  double flow_direction_error = 0.0;
 };
 
 // Throws std::invalid_argument for inconsistent sizes or fixed components.

@@ -40,8 +40,12 @@ struct WhirlCycle {
   double whirl_frequency_hz = 0.0;
   std::vector<FilmEccentricity> max_eps;  // largest eccentricity ratio over the cycle
   FloquetMultipliers floquet;
+  double flow_direction_error = 0.0;  // of the monodromy (PeriodicOrbit::flow_direction_error)
   bool stable = false;
   int newton_iterations = 0;
+  // Quasi-periodic: the motion's two strongest incommensurate frequencies (Hz), from the
+  // settle's tail, the strongest first.
+  std::vector<double> frequencies_hz;
   Eigen::VectorXd x0;  // a point of the cycle (RotorCycleFlow's state), for continuation
   int phase_component = -1;  // the component of x0 held by the phase condition
 };
@@ -59,16 +63,22 @@ struct HopfPoint {
 };
 
 struct CycleProgress {
-  std::string stage;  // "cycle" | "branch"
+  // "cycle" | "branch" | "settle" (done of total chunks) | "shooting" (integration done of
+  // total in Newton iteration `iteration`)
+  std::string stage;
   double speed_hz = 0.0;
   int done = 0, total = 0;
+  int iteration = 0;
 };
 
 struct CycleOptions {
   RotorFlowOptions flow;
   ShootingOptions shooting = default_shooting();
-  // The settle from rest before the first shooting, in shaft revolutions.
+  // The settle from rest before the first shooting: at least this many shaft revolutions
+  // and settle_whirl_periods periods of the slowest unstable mode of the equilibrium (a ring
+  // whirl near 0.1 x the shaft speed needs ten times the shaft's revolutions).
   double settle_revolutions = 150.0;
+  double settle_whirl_periods = 50.0;
   // Periods of the settle's tail from which the period and the start point are read.
   double window_revolutions = 30.0;
   int samples_per_revolution = 40;
@@ -76,6 +86,10 @@ struct CycleOptions {
   // A cycle whose position range is below this fraction of the clearance is the
   // equilibrium (status none).
   double min_amplitude = 1e-3;
+  // The shooting's monodromy by differences takes n + 1 integrations of a period per Newton
+  // iteration (n the state's dimension): above this n it is not attempted, and the settle's
+  // tail alone tells quasi-periodic from failed (the turbocharger's n = 112 took over 25 min).
+  int max_shooting_dimension = 40;
   // When the shooting cannot close the settled motion: the test of its Poincaré returns over
   // the settle's tail (window_revolutions) that reports it quasi-periodic.
   QuasiPeriodicCriteria quasi_periodic;
@@ -110,9 +124,11 @@ struct CyclesResult {
 Model autonomous_model(CaseSpec spec);
 
 // The cycle at the flow's speed: from `start` (a cycle at a nearby speed) if given, else (or
-// when that fails, and `settle`) from a settle from rest. Failures are a status.
+// when that fails, and `settle`) from a settle from rest; whirl_hz, the slowest unstable
+// mode's frequency of the equilibrium (0: unknown), sets the settle's length. Failures are a
+// status.
 WhirlCycle find_cycle(RotorCycleFlow& flow, const std::optional<WhirlCycle>& start, bool settle,
-                      const CycleOptions& options);
+                      const CycleOptions& options, double whirl_hz = 0.0);
 
 // A converged shooting as a cycle at the flow's speed: multipliers, max eps, and status none
 // when it is the equilibrium (where x(T) = x(0) for any T). Throws FlowError.

@@ -17,9 +17,12 @@
 namespace whirl {
 
 struct CyclesProgressInfo {
-  std::string stage;  // "linear" (the equilibrium's sweep), "cycle" or "branch" (a Hopf branch)
+  // "linear" (the equilibrium's sweep), "cycle", "branch" (a Hopf branch), "settle" (its
+  // chunks) or "shooting" (the integrations of Newton iteration `iteration`)
+  std::string stage;
   double speed_hz = 0.0;  // of the cycle or the branch's onset; 0 in "linear"
   int done = 0, total = 0;
+  int iteration = 0;
 };
 
 struct CyclesRequest {

@@ -30,6 +30,10 @@ int exit_code(const CycleAnalysis& a) {
 std::string progress_line(const CyclesProgressInfo& p) {
   if (p.stage == "linear") return fmt::format("cycles: linear analysis {}/{} speeds", p.done, p.total);
   if (p.stage == "branch") return fmt::format("cycles: Hopf branch near {:.5g} Hz, orbit {}/{}", p.speed_hz, p.done + 1, p.total);
+  if (p.stage == "settle") return fmt::format("cycles: {:.5g} Hz, settle from rest {}/{}", p.speed_hz, p.done, p.total);
+  if (p.stage == "shooting")
+    return fmt::format("cycles: {:.5g} Hz, shooting: Newton iteration {}, integration {}/{}", p.speed_hz, p.iteration,
+                       p.done + 1, p.total);
   return fmt::format("cycles: {:.5g} Hz ({}/{})", p.speed_hz, p.done + 1, p.total);
 }
 
