@@ -47,6 +47,7 @@ CycleValue cycle_value(const WhirlCycle& c) {
   v.speed_hz = c.speed_hz;
   v.status = to_string(c.status);
   v.message = c.message;
+  v.frequencies_hz = c.frequencies_hz;
   if (c.status != CycleStatus::kConverged) return v;
   v.period_s = c.period_s;
   v.whirl_frequency_hz = c.whirl_frequency_hz;
@@ -57,6 +58,7 @@ CycleValue cycle_value(const WhirlCycle& c) {
   v.trivial_multiplier_distance = c.floquet.trivial_distance;
   v.stable = c.stable;
   v.newton_iterations = c.newton_iterations;
+  v.flow_direction_error = c.flow_direction_error;
   return v;
 }
 
@@ -131,7 +133,12 @@ CycleAnalysis cycles(const Case& c, const CyclesRequest& request) {
   const CyclesResult& r = data->result;
   for (const WhirlCycle& w : r.cycles) data->cycles.push_back(cycle_value(w));
   for (const HopfPoint& h : r.hopf) data->hopf.push_back(hopf_value(h));
-  for (std::size_t k = 0; k < r.campbell.speeds_hz.size(); ++k) data->equilibrium_stable.push_back(equilibrium_stable(r.campbell, k));
+  for (std::size_t k = 0; k < r.campbell.speeds_hz.size(); ++k) {
+    data->equilibrium_stable.push_back(equilibrium_stable(r.campbell, k));
+    std::map<std::string, double>& eps = data->equilibrium_eps.emplace_back();
+    if (k < r.equilibrium_eps.size())
+      for (const FilmEccentricity& e : r.equilibrium_eps[k]) eps[e.film] = e.value;
+  }
   return CycleAnalysis(std::move(data));
 }
 
@@ -140,6 +147,7 @@ const std::string& CycleAnalysis::case_name() const { return data_->case_name; }
 const std::vector<CycleValue>& CycleAnalysis::cycles() const { return data_->cycles; }
 const std::vector<HopfValue>& CycleAnalysis::hopf() const { return data_->hopf; }
 const std::vector<std::optional<bool>>& CycleAnalysis::equilibrium_stable() const { return data_->equilibrium_stable; }
+const std::vector<std::map<std::string, double>>& CycleAnalysis::equilibrium_eps() const { return data_->equilibrium_eps; }
 bool CycleAnalysis::interrupted() const { return data_->result.interrupted; }
 
 bool CycleAnalysis::ok() const {

@@ -70,6 +70,7 @@ struct CycleAnalysis::Data {
   std::vector<CycleValue> cycles;
   std::vector<HopfValue> hopf;
   std::vector<std::optional<bool>> equilibrium_stable;
+  std::vector<std::map<std::string, double>> equilibrium_eps;
 };
 
 // Refuses what run_campbell cannot sweep: speeds <= 0 or not finite, not increasing.

@@ -178,7 +178,11 @@ void bind_cycles(py::module_& m) {
       .def_readonly("trivial_multiplier_distance", &CycleValue::trivial_multiplier_distance,
                     "Its distance from 1 (a check of the shooting), or None.")
       .def_readonly("stable", &CycleValue::stable, "Every non-trivial |mu| < 1, or None.")
-      .def_readonly("newton_iterations", &CycleValue::newton_iterations, "Of the shooting, or None.");
+      .def_readonly("newton_iterations", &CycleValue::newton_iterations, "Of the shooting, or None.")
+      .def_readonly("flow_direction_error", &CycleValue::flow_direction_error,
+                    "How far the flow direction is from the monodromy's trivial eigenvector, or None.")
+      .def_property_readonly("frequencies_hz", [](const CycleValue& c) { return array(c.frequencies_hz); },
+                             "A quasi-periodic motion's frequencies, Hz (float64; empty otherwise).");
   py::class_<HopfValue>(m, "Hopf", "The Hopf point at a linear onset and the cycle branch from it.")
       .def_readonly("speed_hz", &HopfValue::speed_hz, "The linear onset (Campbell crossing), Hz.")
       .def_readonly("frequency_hz", &HopfValue::frequency_hz, "The critical mode's frequency there, Hz.")
@@ -193,6 +197,8 @@ void bind_cycles(py::module_& m) {
       .def_property_readonly("hopf", &CycleAnalysis::hopf, "One Hopf per linear onset in the range.")
       .def_property_readonly("equilibrium_stable", &CycleAnalysis::equilibrium_stable,
                              "Per requested speed: the equilibrium is stable (None where its analysis failed).")
+      .def_property_readonly("equilibrium_eps", &CycleAnalysis::equilibrium_eps,
+                             "Per requested speed: {film: the equilibrium's eccentricity ratio} ({} where it failed).")
       .def_property_readonly("interrupted", &CycleAnalysis::interrupted, "Ended early by a stop (Ctrl-C).")
       .def_property_readonly("ok", &CycleAnalysis::ok, "No cycle failed, the linear sweep solved every speed.")
       .def("to_json", &CycleAnalysis::to_json, py::arg("indent") = 2, "The JSON of `whirl cycles --json`.");

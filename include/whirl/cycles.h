@@ -48,6 +48,10 @@ struct CycleValue {
   std::optional<double> trivial_multiplier_distance;
   std::optional<bool> stable;
   std::optional<int> newton_iterations;
+  // How far the flow direction is from the trivial eigenvector of the monodromy (a check of
+  // the multipliers), or None.
+  std::optional<double> flow_direction_error;
+  std::vector<double> frequencies_hz;  // quasi-periodic: the motion's incommensurate frequencies
 };
 
 struct HopfValue {
@@ -67,6 +71,9 @@ class CycleAnalysis {
   const std::vector<HopfValue>& hopf() const;     // one per linear onset in range
   // Per requested speed: the equilibrium is stable (absent where its analysis failed).
   const std::vector<std::optional<bool>>& equilibrium_stable() const;
+  // Per requested speed: the equilibrium's eccentricity ratio per film (empty where its
+  // analysis failed).
+  const std::vector<std::map<std::string, double>>& equilibrium_eps() const;
   bool interrupted() const;
   bool ok() const;  // no cycle failed, the linear sweep solved every speed
   std::string to_json(int indent = 2) const;  // `whirl cycles --json`

@@ -27,6 +27,7 @@ def test_cycles_equals_cli(both):
     assert json.loads(result.to_json()) == cli
     assert not result.interrupted and result.ok
     assert result.equilibrium_stable == [e["stable"] for e in cli["equilibrium"]]
+    assert result.equilibrium_eps == [e["eps"] for e in cli["equilibrium"]]
     assert [h.speed_hz for h in result.hopf] == [h["speed_hz"] for h in cli["hopf"]]
 
 
@@ -47,6 +48,8 @@ def test_cycle_fields_equal_cli(both):
                                    rtol=1e-14, atol=1e-12)
         np.testing.assert_array_equal(cycle.floquet_exponents_per_s, expected["floquet_exponents_per_s"])
         assert abs(cycle.trivial_multiplier) == pytest.approx(expected["trivial_multiplier"]["abs"], rel=1e-14)
+        assert cycle.flow_direction_error == expected["flow_direction_error"]
+        assert len(cycle.frequencies_hz) == 0 and "frequencies_hz" not in expected
 
 
 def test_floquet_relations(both):
