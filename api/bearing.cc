@@ -18,9 +18,15 @@ struct SelectedFilm {
 SelectedFilm select_film(const CaseSpec& spec, const BearingRequest& r) {
   for (const BearingSpec& b : spec.bearings) {
     if (!r.bearing.empty() && b.name != r.bearing) continue;
-    if (b.kind == BearingKind::kJournal) return {b.film, b.name};
+    if (b.kind == BearingKind::kJournal) {
+      if (!r.film.empty())
+        throw InputError(fmt::format("--film = '{}'; bearing '{}' is a journal bearing (one film): "
+                                     "expected no --film, which selects a floating ring's inner or "
+                                     "outer film", r.film, b.name));
+      return {b.film, b.name};
+    }
     if (b.kind == BearingKind::kFloatingRing) {
-      if (r.film == "inner") return {b.inner, b.name + ".inner"};
+      if (r.film.empty() || r.film == "inner") return {b.inner, b.name + ".inner"};
       if (r.film == "outer") return {b.outer, b.name + ".outer"};
       throw InputError(fmt::format("--film = '{}'; expected inner or outer", r.film));
     }

@@ -93,6 +93,9 @@ nlohmann::json campbell_json(const CampbellResult& result);
 // The keys of README "whirl cycles" but "case".
 nlohmann::json cycles_json(const CyclesResult& result);
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);
+// The model of a design (the case with the overrides); a combination the builders reject
+// (std::invalid_argument) is bad input like the reader's verdicts: throws InputError.
+Model build_design(const std::string& case_file, const std::vector<std::string>& overrides);
 // One screen design: the case file read with the overrides, its Campbell sweep on one thread
 // and its margins (design_margins); its own failure is in the result (kFailed, kInvalid).
 ScreenDesignResult evaluate_design(const std::string& case_file, const std::vector<std::string>& overrides);

@@ -9,10 +9,7 @@
 #include "parallel/worker_threads.h"
 
 namespace whirl {
-namespace {
 
-// The model of a design; a combination the builders reject (std::invalid_argument, e.g. a
-// film model without the chosen cavitation model) is bad input like the reader's verdicts.
 Model build_design(const std::string& case_file, const std::vector<std::string>& overrides) {
   const CaseSpec spec = read_case(case_file, overrides);
   try {
@@ -21,8 +18,6 @@ Model build_design(const std::string& case_file, const std::vector<std::string>&
     throw InputError(e.what());
   }
 }
-
-}  // namespace
 
 ScreenDesignResult evaluate_design(const std::string& case_file, const std::vector<std::string>& overrides) {
   const auto start = std::chrono::steady_clock::now();

@@ -146,10 +146,10 @@ PYBIND11_MODULE(whirl, m) {
           return bearing(c, request);
         },
         py::arg("case"), py::arg("speeds_hz"), py::arg("load_n"), py::arg("bearing") = "",
-        py::arg("film") = "inner",
+        py::arg("film") = "",
         "Static equilibrium and the stiffness and damping coefficients of one film per speed\n"
         "under load_n along gravity (bearing: its name, default the first fluid-film one;\n"
-        "film: 'inner' or 'outer' of a floating ring).");
+        "film: 'inner' (the default) or 'outer' of a floating ring; none on a journal bearing).");
   m.def("modes",
         [](const Case& c, double speed_hz) {
           const py::gil_scoped_release release;

@@ -125,9 +125,10 @@ Orbit extract_orbit(const Recording& r, const std::string& channel_y, const std:
                                             speed_hz, revolutions));
   const int iy = r.index(channel_y), iz = r.index(channel_z), is = r.index("speed");
   const std::size_t n = r.num_rows();
+  // The first sample at or past speed_hz from the start's side (a run-up's or a run-down's).
   std::size_t centre = n;
   for (std::size_t i = 0; i < n; ++i)
-    if (r.value(i, is) >= speed_hz) {
+    if ((r.value(i, is) - speed_hz) * (r.value(0, is) - speed_hz) <= 0.0) {
       centre = i;
       break;
     }

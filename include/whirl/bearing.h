@@ -13,7 +13,7 @@ namespace whirl {
 
 struct BearingRequest {
   std::string bearing;          // its name; empty: the first fluid-film bearing
-  std::string film = "inner";   // of a floating ring: "inner" or "outer"
+  std::string film;             // of a floating ring: "inner" (also when empty) or "outer"
   std::vector<double> speeds_hz;  // > 0
   double load_n = 0.0;          // > 0
 };

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 #include "bearing/floating_ring_bearing.h"
 #include "bearing/journal_bearing.h"
@@ -29,7 +30,10 @@ std::unique_ptr<FilmModel> film_of(const BearingSpec& spec, const FilmSpec& film
   try {
     return make_film_model(film);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("bearing '{}', {}: {}", spec.name, which, e.what()));
+    // The film's messages start "film: "; the bearing's prefix names the film already.
+    std::string_view what = e.what();
+    if (what.starts_with("film: ")) what.remove_prefix(6);
+    throw std::invalid_argument(fmt::format("bearing '{}', {}: {}", spec.name, which, what));
   }
 }
 

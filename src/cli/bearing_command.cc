@@ -21,7 +21,7 @@ namespace {
 struct BearingOptions {
   CommonOptions common;
   std::string bearing;       // name; empty: the first fluid-film bearing
-  std::string film = "inner";  // of a floating ring
+  std::string film;            // of a floating ring (empty: inner)
   std::string speeds;
   double load = 0.0;
   double field_speed = 0.0;  // Hz; 0: the middle speed
@@ -140,8 +140,8 @@ int run_bearing(const BearingOptions& o) {
   const BearingAnalysisResult& result = sweep.data().result;
   for (const BearingPoint& p : result.points)
     if (p.status != BearingPointStatus::kConverged)
-      context.say(fmt::format("whirl: at {} Hz: {}", p.speed_hz, p.message));
-  if (!o.common.json && !o.common.quiet) {
+      context.warn(fmt::format("whirl: at {} Hz: {}", p.speed_hz, p.message));
+  if (!o.common.json) {
     fmt::print("{:>10} {:>8} {:>9} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "speed[Hz]", "eps",
                "att[deg]", "S", "kyy[N/m]", "kzz[N/m]", "cyy[Ns/m]", "czz[Ns/m]");
     for (const BearingPoint& p : result.points)
@@ -182,7 +182,7 @@ void add_bearing_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<BearingOptions>();
   add_common_options(*command, o->common);
   command->add_option("--bearing", o->bearing, "bearing name (default: the first film bearing)");
-  command->add_option("--film", o->film, "film of a floating ring: inner or outer");
+  command->add_option("--film", o->film, "film of a floating ring: inner (default) or outer; not for a journal bearing");
   command->add_option("--speeds", o->speeds, "journal speeds in Hz: a,b,c or FROM:TO:COUNT")
       ->required();
   command->add_option("--load", o->load, "static load on the journal, N (along gravity)")

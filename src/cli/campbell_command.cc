@@ -21,13 +21,13 @@ int run_campbell_command(const CampbellCommandOptions& o) {
   const CampbellDiagram diagram = campbell(c, campbell_request(context, o.speeds));
   context.end_progress();
   const CampbellResult& result = diagram.data().result;
-  if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", c.name(), describe_onset(result));
+  if (!o.common.json) fmt::print("{}: {}", c.name(), describe_onset(result));
   if (context.has_out()) write_campbell_artifacts(context, result, c.name());
   context.finish("campbell", nlohmann::json::parse(diagram.to_json()));
   int failed = 0;
   for (const SpeedStatus& s : result.status)
-    if (!s.ok && ++failed <= 3) context.say("whirl: " + s.message);
-  if (failed > 3) context.say(fmt::format("whirl: ... and {} more speeds failed", failed - 3));
+    if (!s.ok && ++failed <= 3) context.warn("whirl: " + s.message);
+  if (failed > 3) context.warn(fmt::format("whirl: ... and {} more speeds failed", failed - 3));
   return result.ok() ? kSuccess : kNumericalFailure;
 }
 

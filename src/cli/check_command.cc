@@ -37,7 +37,7 @@ int run_check(const CommonOptions& options) {
     summary["bearings"].push_back(
         {{"name", b.name}, {"type", kind_name(b.kind)}, {"node", node_label(spec.rotor, b.node)}});
 
-  if (!options.json && !options.quiet) {
+  if (!options.json) {
     fmt::print("{}: {} ({})\n", spec.file, spec.name, spec.description);
     fmt::print("  {} nodes, {} DOFs ({} floating rings), rotor mass {:.6g} kg\n",
                model.rotor.nodes.size(), model.num_positions, model.num_rings, rotor_mass);

@@ -23,7 +23,7 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
       ->allow_extra_args(false);
   command.add_option("--threads", options.threads, "worker threads")
       ->check(CLI::Range(1, 1024));
-  command.add_flag("--quiet", options.quiet, "no progress or messages on stderr");
+  command.add_flag("--quiet", options.quiet, "no progress or notes on stderr (the stdout summary and error messages stay)");
 }
 
 CommandContext::CommandContext(const CommonOptions& options) : options_(options) {}
@@ -43,8 +43,21 @@ const std::filesystem::path& CommandContext::out() const {
   return out_;
 }
 
-void CommandContext::finish(const std::string& name, const nlohmann::json& summary) const {
+namespace {
+
+// -0.0 (e.g. the frequency of a real eigenvalue, Im lambda / 2 pi of -0) written as 0.
+void drop_negative_zeros(nlohmann::json& j) {
+  if (j.is_number_float() && j.get<double>() == 0.0) j = 0.0;
+  if (j.is_structured())
+    for (auto& item : j) drop_negative_zeros(item);
+}
+
+}  // namespace
+
+void CommandContext::finish(const std::string& name, const nlohmann::json& written) const {
   end_progress();
+  nlohmann::json summary = written;
+  drop_negative_zeros(summary);
   if (has_out()) {
     std::ofstream file(out() / (name + ".json"));
     file << summary.dump(2) << "\n";
@@ -72,7 +85,10 @@ void CommandContext::end_progress() const {
 }
 
 void CommandContext::say(const std::string& line) const {
-  if (options_.quiet) return;
+  if (!options_.quiet) warn(line);
+}
+
+void CommandContext::warn(const std::string& line) const {
   end_progress();
   fmt::print(stderr, "{}\n", line);
 }

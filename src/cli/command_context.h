@@ -60,6 +60,9 @@ class CommandContext {
   void end_progress() const;
   // A message on stderr, unless --quiet.
   void say(const std::string& line) const;
+  // A message on stderr even with --quiet: why a run fails (a speed, design or cycle that
+  // failed), which --quiet must never hide.
+  void warn(const std::string& line) const;
 
  private:
   CommonOptions options_;

@@ -49,11 +49,11 @@ int run_cycles_command(const CyclesCommandOptions& o) {
   const CycleAnalysis analysis = cycles(c, request);
   context.end_progress();
   const CyclesResult& result = analysis.data().result;
-  if (!o.common.json && !o.common.quiet) fmt::print("{}: {}", c.name(), describe_cycles(result));
+  if (!o.common.json) fmt::print("{}: {}", c.name(), describe_cycles(result));
   if (context.has_out()) write_cycles_artifacts(context, result, c.name(), envelope ? &*envelope : nullptr);
   context.finish("cycles", nlohmann::json::parse(analysis.to_json()));
   for (const CycleValue& v : analysis.cycles())
-    if (v.status == "failed") context.say(fmt::format("whirl: cycle at {:.6g} Hz failed: {}", v.speed_hz, v.message));
+    if (v.status == "failed") context.warn(fmt::format("whirl: cycle at {:.6g} Hz failed: {}", v.speed_hz, v.message));
   return exit_code(analysis);
 }
 

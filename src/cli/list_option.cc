@@ -31,6 +31,8 @@ InputError list_error(const std::string& option, const std::string& text, const 
   return InputError(fmt::format("{} = '{}'; expected {}", option, text, expected));
 }
 
+bool range_form(const std::string& text) { return split(text, ':').size() == 3; }
+
 }  // namespace
 
 std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
@@ -72,7 +74,10 @@ std::vector<double> parse_speed_list(const std::string& option, const std::strin
     if (!(speeds[i] > 0))
       throw list_error(option, text, fmt::format("speeds > 0 Hz (found {} Hz)", speeds[i]));
     if (i > 0 && !(speeds[i] > speeds[i - 1]))
-      throw list_error(option, text, "increasing speeds (FROM < TO in FROM:TO:COUNT)");
+      throw list_error(option, text,
+                       range_form(text) ? "increasing speeds (FROM < TO in FROM:TO:COUNT)"
+                                        : fmt::format("increasing speeds (found {} Hz after {} Hz)", speeds[i],
+                                                      speeds[i - 1]));
   }
   return speeds;
 }

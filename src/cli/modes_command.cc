@@ -20,7 +20,7 @@ int run_modes(const ModesOptions& o) {
   const CommandContext context(o.common);
   const Case c = case_of(context.read_case());
   const ModesAtSpeed result = modes(c, o.speed_hz);
-  if (!o.common.json && !o.common.quiet) {
+  if (!o.common.json) {
     fmt::print("{} at {:.6g} Hz: {} ({} path)\n", c.name(), o.speed_hz, result.stable ? "stable" : "UNSTABLE",
                result.method);
     fmt::print("{:>4} {:>14} {:>14} {:>12} {:>12}  {:<9} {}\n", "mode", "frequency[Hz]", "Re[1/s]",

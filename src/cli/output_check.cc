@@ -78,6 +78,24 @@ std::vector<std::string> output_files(const std::string& command) {
   return f;
 }
 
+void check_output_file(const std::string& option, const std::string& path) {
+  const auto problem = [&](const std::string& what) {
+    return InputError(fmt::format("{} = '{}'; expected a file whirl can write: {}", option, path, what));
+  };
+  const fs::path file(path);
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw problem(fmt::format("its directory {} does not exist", dir.string()));
+  const fs::file_status status = fs::status(file, ec);
+  if (fs::is_directory(status)) throw problem("it is a directory");
+  if (fs::exists(status) && !fs::is_regular_file(status)) throw problem("it is not a regular file");
+  if (fs::exists(status) && ::access(file.c_str(), W_OK) != 0)
+    throw problem(fmt::format("it cannot be overwritten ({})", reason(errno)));
+  if (!fs::exists(status))
+    if (const std::string why = probe_directory(dir); !why.empty())
+      throw problem(fmt::format("cannot create files in {} ({})", dir.string(), why));
+}
+
 void check_output_directory(const std::string& out_dir, const std::vector<std::string>& files) {
   if (out_dir.empty()) return;
   const auto problem = [&](const std::string& what) {

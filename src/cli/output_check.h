@@ -15,4 +15,8 @@ std::vector<std::string> output_files(const std::string& command);
 // written (all problems at once); does nothing for an empty out_dir.
 void check_output_directory(const std::string& out_dir, const std::vector<std::string>& files);
 
+// A single output file given by an option (e.g. --junit FILE): its directory exists and takes
+// files, and the file is not a directory or read-only. Throws InputError naming the option.
+void check_output_file(const std::string& option, const std::string& path);
+
 }  // namespace whirl::cli

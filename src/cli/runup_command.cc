@@ -5,6 +5,7 @@
 #include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
+#include "io/input_error.h"
 #include "list_option.h"
 #include "runup_execution.h"
 #include "runup_output.h"
@@ -19,18 +20,29 @@ struct RunupCommandOptions {
   int revolutions = 10;
 };
 
+// --orbits within the run's speeds: an orbit "at 100 Hz" of a run from 150 Hz would be drawn
+// at the start, mislabelled.
+void check_orbit_speeds(const RunupCommandOptions& o, const std::vector<double>& orbits, const CaseSpec& spec) {
+  const auto [lo, hi] = runup_speed_range(spec.runup);
+  for (double s : orbits)
+    if (s < lo || s > hi)
+      throw InputError(fmt::format("--orbits = '{}'; expected speeds within the run's range {} to {} Hz "
+                                   "([runup] of {}), found {} Hz", o.orbits, lo, hi, spec.file, s));
+}
+
 int run_runup_command(const RunupCommandOptions& o) {
   install_stop_handlers();  // before anything: a signal during the start keeps what exists
   const CommandContext context(o.common);
   const CaseSpec spec = context.read_case();
   require_case_parts(spec, "runup", {.runup = true});
   const std::vector<double> orbits = parse_orbit_speeds(o.orbits);
+  check_orbit_speeds(o, orbits, spec);
   const Model model = build_model(spec);
   const RunupExecution run = execute_runup(context, model);
 
   nlohmann::json summary = runup_json(run.result, run.analysis ? &*run.analysis : nullptr);
   summary["case"] = spec.name;
-  if (!o.common.json && !o.common.quiet) {
+  if (!o.common.json) {
     fmt::print("{}: run-up {} at t = {:.4g} s, {} steps in {:.3g} s wall\n", spec.name,
                to_string(run.result.status), run.result.end_time, run.result.statistics.steps,
                run.result.wall_time_s);

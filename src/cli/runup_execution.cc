@@ -35,6 +35,9 @@ RunupExecution execute_runup(const CommandContext& context, const Model& model,
                              const std::optional<RunupSpec>& runup) {
   RunupRecord::Data data = runup_of_model(model, runup_request(context), runup);
   context.end_progress();
+  // The failure's message went to request.note, which --quiet silences; it must not be hidden.
+  if (context.options().quiet && runup_exit_code(data.result) == kNumericalFailure)
+    context.warn(fmt::format("whirl: run-up {}: {}", to_string(data.result.status), data.result.message));
   return {std::move(data.result), std::move(data.analysis)};
 }
 

@@ -36,6 +36,25 @@ std::vector<std::string> design_sets(const CommonOptions& common, const std::vec
   return sets;
 }
 
+// Overrides that make every design invalid (a misspelt --sweep key, an --amplitudes value
+// out of range) are bad input of the command, refused before any design runs. The designs
+// are read and built (cheap: no equilibrium) in order until one is valid, so a screen whose
+// first design is valid pays for one read.
+void refuse_if_every_design_invalid(const ScreenOptions& o, const ScreenGrid& grid) {
+  std::string first;
+  for (std::size_t d = 0; d < grid.size(); ++d) {
+    try {
+      build_design(o.common.case_file, design_sets(o.common, grid.overrides(d)));
+      return;
+    } catch (const InputError& e) {
+      if (first.empty()) first = e.what();
+    }
+  }
+  if (grid.size() == 0) return;
+  throw InputError(fmt::format("whirl screen: all {} designs are invalid, nothing screened; design #0 ({}): {}",
+                               grid.size(), describe_values(grid, grid.values(0)), first));
+}
+
 // The verify comparison of the `count` best designs, each under OUT/verify_top/design_N.
 // Returns the entries of verify_top[] and raises exit_code to 1 (disagree) or 3 (failure).
 nlohmann::json verify_best(const CommandContext& context, const ScreenTable& table, int count, int& exit_code) {
@@ -64,7 +83,7 @@ nlohmann::json verify_best(const CommandContext& context, const ScreenTable& tab
       context.say(describe_verify(fmt::format("design #{}", index), report.outcome));
     } catch (const std::exception& e) {
       entry["message"] = e.what();
-      context.say(fmt::format("whirl screen: verify design #{}: {}", index, e.what()));
+      context.warn(fmt::format("whirl screen: verify design #{}: {}", index, e.what()));
     }
     entry["exit_code"] = code;
     if (code == kNumericalFailure || (code == kVerifyFailed && exit_code != kNumericalFailure)) exit_code = code;
@@ -169,7 +188,7 @@ int report_screen(const ScreenOptions& o, const CommandContext& context, const s
     write_screen_damping(context.out(), table, case_name, kPlottedDesigns);
   }
   const std::size_t total = table.grid.size();
-  if (!o.common.json && !o.common.quiet)
+  if (!o.common.json)
     fmt::print("{}: {} of {} designs (computed {}, done before {}, failed {}, invalid {}){}\n{}", case_name,
                table.designs.size(), total, counts.computed, counts.skipped, counts.failed, counts.invalid,
                run.complete ? "" : " - interrupted, rerun the same command to resume",
@@ -177,7 +196,12 @@ int report_screen(const ScreenOptions& o, const CommandContext& context, const s
   context.finish("screen", summary);
   if (!run.complete) return kInterrupted;  // as an interrupted run-up
   if (verify_code != kSuccess) return verify_code;
-  return counts.failed + counts.invalid == table.designs.size() ? kNumericalFailure : kSuccess;
+  if (counts.failed + counts.invalid < table.designs.size()) return kSuccess;
+  // Every design failed: the run fails, and --quiet must not hide why.
+  if (!table.designs.empty())
+    context.warn(fmt::format("whirl screen: every design failed; design #{}: {}", table.designs.front().index,
+                             table.designs.front().result.message));
+  return kNumericalFailure;
 }
 
 int run_screen(const ScreenOptions& o) {
@@ -187,6 +211,7 @@ int run_screen(const ScreenOptions& o) {
   const CaseSpec base = CommandContext(o.common).read_case();
   require_case_parts(base, "screen", {.runup = o.verify_top > 0, .campbell_speeds = true});
   const ScreenGrid grid(base, o.grid);
+  refuse_if_every_design_invalid(o, grid);
   const auto task = [&](std::size_t d) {
     return evaluate_design(o.common.case_file, design_sets(o.common, grid.overrides(d)));
   };

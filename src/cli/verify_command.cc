@@ -5,10 +5,13 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 
 #include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
+#include "io/input_error.h"
+#include "output_check.h"
 #include "stop_signal.h"
 #include "verify_junit.h"
 #include "verify_output.h"
@@ -33,6 +36,19 @@ CommonOptions case_options(const VerifyArguments& a, const std::string& file, bo
   return o;
 }
 
+// With several cases, --out DIR/<stem> must differ per case: two files of the same stem
+// (a/base.toml, b/base.toml) would write into one directory, the second over the first.
+void require_distinct_out_dirs(const VerifyArguments& a, const std::vector<std::string>& files) {
+  std::map<std::string, std::string> first_of_stem;
+  for (const std::string& file : files) {
+    const auto [it, fresh] = first_of_stem.emplace(std::filesystem::path(file).stem().string(), file);
+    if (!fresh)
+      throw InputError(fmt::format("--out = '{}'; {} and {} would both write {}/{}: expected case files of "
+                                   "distinct names with --out (or one verify per case)",
+                                   a.common.out_dir, it->second, file, a.common.out_dir, it->first));
+  }
+}
+
 // Worst of the codes: numerical failure over disagreement; an interruption ends the run.
 int combined_exit_code(int so_far, int code) {
   if (so_far == kInterrupted || code == kInterrupted) return kInterrupted;
@@ -45,6 +61,8 @@ int run_verify(const VerifyArguments& arguments) {
   std::vector<std::string> files{arguments.common.case_file};
   files.insert(files.end(), arguments.more_cases.begin(), arguments.more_cases.end());
   const bool several = files.size() > 1;
+  if (several && !arguments.common.out_dir.empty()) require_distinct_out_dirs(arguments, files);
+  if (!arguments.junit.empty()) check_output_file("--junit", arguments.junit);
   std::vector<CaseSpec> specs;  // all read and checked before any long work
   for (const std::string& file : files) {
     const CommandContext context(case_options(arguments, file, several));
@@ -59,7 +77,7 @@ int run_verify(const VerifyArguments& arguments) {
     const auto start = std::chrono::steady_clock::now();
     const VerifyReport report = verify_model(context, build_model(specs[i]));
     const std::string line = describe_verify(specs[i].name, report.outcome);
-    if (!arguments.common.json && !arguments.common.quiet) fmt::print("{}\n", line);
+    if (!arguments.common.json) fmt::print("{}\n", line);
     context.finish("verify", report.summary);
     verified.push_back({specs[i].name, files[i], report.outcome, line,
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});

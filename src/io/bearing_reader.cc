@@ -139,6 +139,7 @@ class BearingParts {
         film.supply.push_back(*zone);
       }
     }
+    check_model_limits(s, film);
     if (film.phi_grid == PhiGridKind::kGap && !film.supply.empty()) {
       // The gap grid's nodes move with the journal; supply-zone cut cells would change per state.
       s.bad(*s.get("phi_grid"), "phi_grid",
@@ -152,6 +153,42 @@ class BearingParts {
     film.clearance = *clearance;
     film.viscosity = *viscosity;
     return film;
+  }
+
+  // What the closed-form films cannot represent (src/film/pi_film.h): short takes cavitation
+  // gumbel or reynolds (the same short-bearing solution), long gumbel only and no profile,
+  // neither supply zones. Reported at the key that conflicts, naming where the model is set.
+  void check_model_limits(Section& s, const FilmSpec& film) {
+    if (film.model == FilmModelKind::kReynolds) return;
+    const bool is_long = film.model == FilmModelKind::kLong;
+    const toml::node* model_node = s.table().get("model");
+    const std::string model =
+        fmt::format("model = \"{}\" ({})", is_long ? "long" : "short",
+                    model_node != nullptr ? "set at " + ctx_.where(*model_node) : "the default");
+    const bool cavitation_ok = film.cavitation == CavitationKind::kGumbel ||
+                               (!is_long && film.cavitation == CavitationKind::kReynolds);
+    if (const auto* n = s.table().get("cavitation"); n != nullptr && !cavitation_ok) {
+      s.bad(*n, "cavitation",
+            fmt::format("{} with {}, or model = \"reynolds\"",
+                        is_long ? "\"gumbel\"" : "\"gumbel\" or \"reynolds\"", model));
+    }
+    if (const auto* n = s.table().get("profile"); n != nullptr && is_long) {
+      ctx_.add(*n, fmt::format("{}: a clearance profile needs model = \"reynolds\" or \"short\"; "
+                               "{} is circular only", s.key_path("profile"), model));
+    }
+    if (const auto* n = s.table().get("supply"); n != nullptr && !film.supply.empty()) {
+      ctx_.add(*n, fmt::format("{}: supply zones need model = \"reynolds\"; {} has none",
+                               s.key_path("supply"), model));
+    }
+    if (const auto* n = s.table().get("ambient_pressure");
+        n != nullptr && film.ambient_pressure > film.cavitation_pressure) {
+      ctx_.note(fmt::format(
+          "{}: {} = {} Pa; with {} the loads do not depend on it: the closed forms cut the "
+          "film at the ambient pressure (half-film theory), which only offsets the reported "
+          "max_pressure_pa (model = \"reynolds\" resolves the sub-ambient film)",
+          ctx_.where(*n), s.key_path("ambient_pressure"),
+          format_number(film.ambient_pressure), model));
+    }
   }
 
   // Reads a two-element range [a, b] with a < b; nullopt after reporting a problem.

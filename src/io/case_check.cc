@@ -137,7 +137,10 @@ std::optional<double> Context::quantity(const toml::node& n, const std::string& 
     std::string value =
         unit.empty() ? format_number(v) : fmt::format("{} {}", format_number(v), unit);
     if (n.is_string()) value += fmt::format(" ({})", show(n));
-    add(n, fmt::format("{} = {}; expected {}{}{}", name, value, check.text(kind),
+    // inf and nan fail every interval; "> 0" alone would not say why inf is refused.
+    const std::string expected =
+        std::isfinite(v) || !check.bounded() ? check.text(kind) : "finite, " + check.text(kind);
+    add(n, fmt::format("{} = {}; expected {}{}{}", name, value, expected,
                        why.empty() ? "" : ": ", why));
     return std::nullopt;
   }

@@ -3,12 +3,22 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace whirl {
 
 std::string node_label(const RotorSpec& rotor, int node) {
   if (node == kGround) return "ground";
   const auto& name = rotor.nodes.at(static_cast<std::size_t>(node)).name;
   return name.empty() ? fmt::format("node {}", node + 1) : name;
+}
+
+std::pair<double, double> runup_speed_range(const RunupSpec& runup) {
+  if (runup.profile != SpeedProfileKind::kTable)
+    return std::minmax(runup.speed_start_hz, runup.speed_end_hz);
+  if (runup.table_speeds_hz.empty()) return {0.0, 0.0};
+  const auto [lo, hi] = std::minmax_element(runup.table_speeds_hz.begin(), runup.table_speeds_hz.end());
+  return {*lo, *hi};
 }
 
 std::set<int> recorded_nodes(const CaseSpec& spec) {

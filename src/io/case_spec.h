@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace whirl {
@@ -233,6 +234,10 @@ struct CaseSpec {
   // speed profile ignored because --set switched the profile); the CLI prints them.
   std::vector<std::string> notes;
 };
+
+// The lowest and highest shaft speed of the run-up's profile, Hz (speed_start and speed_end,
+// or the table's speeds; the ramp's end counts even where the run stops short of it).
+std::pair<double, double> runup_speed_range(const RunupSpec& runup);
 
 // Name of node i for messages: its name, or "node N" (1-based).
 std::string node_label(const RotorSpec& rotor, int node);

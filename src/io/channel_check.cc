@@ -1,11 +1,13 @@
 // Channel names in a case: runup.record and spectrogram.channel must name channels the
-// run-up can record, so that a typo is refused before the run, not after it. The names
+// run-up can record, so that a typo is refused before the run, not after it; and the
+// recording they make must fit the memory bound (kMaxRecordingBytes). The names
 // follow transient/recorder.cc (ModelChannels): every node's LABEL.y and LABEL.z, and per
 // bearing NAME.fy, NAME.fz, NAME.eps (one film) or NAME.inner.eps and NAME.outer.eps, and
 // for a floating ring NAME.ring.y|z, NAME.relative.y|z and NAME.ring.speed.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "io/case_parts.h"
@@ -49,6 +51,29 @@ Channels case_channels(const CaseSpec& spec) {
   return c;
 }
 
+// The run-up keeps its recording in memory (samples x channels doubles, transient/
+// recorder.h) and writes it as CSV (about three times the bytes): 1 GiB is a slow 60 s
+// turbocharger run-up at 20 kHz with 80 channels, and sample_rate x duration = 1e9 Hz x
+// 0.5 s is refused before it fills the memory (docs/numerics.md, "Recording bound").
+constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+constexpr double kMaxRecordingBytes = 1.0 * kGiB;
+
+void check_recording_size(Context& ctx, const toml::table& root, const RunupSpec& runup,
+                          std::size_t channels) {
+  const double samples = std::floor(runup.sample_rate * runup.duration) + 1.0;
+  const double bytes = samples * static_cast<double>(channels) * sizeof(double);
+  if (!(runup.duration > 0) || bytes <= kMaxRecordingBytes) return;
+  const auto* rate = root.at_path("runup.sample_rate").node();
+  const auto* duration = root.at_path("runup.duration").node();
+  const toml::node* at = rate != nullptr ? rate : duration != nullptr ? duration : root.get("runup");
+  ctx.add(*at, fmt::format("runup.sample_rate = {} Hz x runup.duration = {} s records {:.4g} samples "
+                           "of {} channels ({:.3g} GiB); expected at most {:.3g} GiB of recording "
+                           "(samples x channels x 8 bytes): lower sample_rate or duration, or "
+                           "list fewer channels in runup.record",
+                           format_number(runup.sample_rate), format_number(runup.duration), samples,
+                           channels, bytes / kGiB, kMaxRecordingBytes / kGiB));
+}
+
 bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
@@ -81,6 +106,12 @@ void check_channels(Context& ctx, const toml::table& root, const CaseSpec& spec)
                      record_known;
     }
   }
+  // time and speed, then the listed channels (those that are not time or speed) or the defaults.
+  const std::size_t recorded_count =
+      listed ? 2 + std::count_if(spec.runup.record.begin(), spec.runup.record.end(),
+                                 [](const std::string& c) { return c != "time" && c != "speed"; })
+             : channels.defaults.size();
+  check_recording_size(ctx, root, spec.runup, recorded_count);
   const auto* channel = root.at_path("spectrogram.channel").as_string();
   if (channel == nullptr || !check_known(ctx, *channel, "spectrogram.channel", channels.all) ||
       !record_known) {

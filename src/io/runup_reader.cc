@@ -112,6 +112,22 @@ void read_perturbation(Section s, const RotorSpec& rotor, PerturbationSpec& p) {
   s.finish();
 }
 
+// sample_rate >= 2 x the run's highest shaft speed: the 1X response and every subsynchronous
+// whirl lie at or below the Nyquist frequency, so the spectrogram cannot alias them (a
+// 93 Hz whirl sampled at 150 Hz read 56.5 Hz). The ramp's top speed counts even where
+// ramp_end > duration stops the run short of it.
+void check_sample_rate(Section& s, const RunupSpec& r) {
+  const double top_hz = runup_speed_range(r).second;
+  if (r.sample_rate >= 2.0 * top_hz) return;
+  const auto* n = s.get("sample_rate");
+  s.context().add(n != nullptr ? *n : s.table(),
+                  fmt::format("{} = {} Hz{}; expected >= 2 x the run's highest shaft speed ({} Hz), "
+                              "{} Hz: below it the 1X response and the whirl alias",
+                              s.key_path("sample_rate"), format_number(r.sample_rate),
+                              n != nullptr ? "" : " (the default)", format_number(top_hz),
+                              format_number(2.0 * top_hz)));
+}
+
 }  // namespace
 
 void read_runup(Section s, const RotorSpec& rotor, RunupSpec& r) {
@@ -160,9 +176,10 @@ void read_runup(Section s, const RotorSpec& rotor, RunupSpec& r) {
     hints["hold"] = hints["ramp_end"] = "not used with profile = \"constant\"";
     r.ramp_end = r.duration;
   }
-  r.sample_rate =
-      s.quantity_or("sample_rate", QuantityKind::kFrequency, r.sample_rate, kPositive);
-  r.rtol = s.quantity_or("rtol", QuantityKind::kDimensionless, r.rtol, kPositive);
+  const auto sample_rate = s.quantity("sample_rate", QuantityKind::kFrequency, kPositive, false);
+  r.sample_rate = sample_rate.value_or(r.sample_rate);
+  if (sample_rate || !s.has("sample_rate")) check_sample_rate(s, r);
+  r.rtol = s.quantity_or("rtol", QuantityKind::kDimensionless, r.rtol, Check{0.0, 1.0, true, true});
   r.atol = s.quantity_or("atol", QuantityKind::kLength, r.atol, kPositive);
   read_record(s, r);
   if (const auto* t = s.subtable("perturbation"))

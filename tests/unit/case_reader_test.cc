@@ -72,7 +72,7 @@ radius = "9 mm"
 length = "10 mm"
 clearance = "32.22 um"
 viscosity = "6.4 mPa s"
-model = "short"
+model = "reynolds"
 cavitation = "gumbel"
 ambient_pressure = "1 bar"
 [bearings.film.profile]
@@ -264,7 +264,7 @@ TEST(CaseReader, LavalExampleInSI) {
   EXPECT_SI(left.film.length, 10e-3);
   EXPECT_SI(left.film.clearance, 32.22e-6);
   EXPECT_SI(left.film.viscosity, 6.4e-3);
-  EXPECT_EQ(left.film.model, FilmModelKind::kShort);
+  EXPECT_EQ(left.film.model, FilmModelKind::kReynolds);
   EXPECT_EQ(left.film.cavitation, CavitationKind::kGumbel);
   EXPECT_SI(left.film.ambient_pressure, 1e5);
   EXPECT_EQ(left.film.cavitation_pressure, 0.0);
