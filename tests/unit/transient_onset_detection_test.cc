@@ -123,5 +123,20 @@ TEST(Orbit, TakesTheRevolutionsAroundTheFirstTimeTheSpeedIsReached) {
   EXPECT_THROW(extract_orbit(r, "disk.y", "shaft.z", 300.0, 6), std::invalid_argument);
 }
 
+TEST(Orbit, RunDownTakesTheRevolutionsWhereTheSpeedFallsToIt) {
+  // Speed 400 - 100 t Hz: 300 Hz is reached at t = 1 s (a test for >= took t = 0, the start).
+  Recording r({{"time", "s"}, {"speed", "Hz"}, {"disk.y", "m"}, {"disk.z", "m"}});
+  for (int i = 0; i <= 30000; ++i) {
+    const double t = i * 1e-4;
+    const std::vector<double> row = {t, 400.0 - 100.0 * t, std::cos(t), std::sin(t)};
+    r.append(row);
+  }
+  const Orbit o = extract_orbit(r, "disk.y", "disk.z", 300.0, 6);
+  ASSERT_FALSE(o.time.empty());
+  EXPECT_NEAR(o.time.front(), 0.99, 1e-4 + 1e-12);
+  EXPECT_NEAR(o.time.back(), 1.01, 1e-4 + 1e-12);
+  EXPECT_THROW(extract_orbit(r, "disk.y", "disk.z", 450.0, 6), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace whirl
