@@ -252,19 +252,23 @@ TEST(CliScreen, ZeroAmplitudeIsTheCircularBearing) {
 }
 
 TEST(CliScreen, FloatingRingProfilesSitOnTheRing) {
-  // An invalid value stops each design in the reader, so no analysis runs: the overrides
-  // alone are checked (the ring carries the profile: bore on the inner film, journal on the outer).
-  const CliRun run = run_whirl("screen " + source_case("turbocharger_frb_6lobe.toml") +
-                               " --film turbine_ring --lobes 0 --json --quiet");
+  // One speed keeps the design cheap; the overrides are what is checked (the ring carries the
+  // profile: bore on the inner film, journal on the outer).
+  const std::string args = "screen " + source_case("turbocharger_frb_6lobe.toml") + " --film turbine_ring";
+  const CliRun run = run_whirl(args + " --lobes 3 --set 'campbell.speeds=[1000]' --json --quiet");
   const nlohmann::json s = summary_of(run);
   ASSERT_EQ(s["designs"].size(), 1u) << run.err;
   const std::vector<std::string> overrides = s["designs"][0]["overrides"];
   for (const char* o : {"bearings.0.inner.profile.surface=\"bore\"", "bearings.0.outer.profile.surface=\"journal\"",
-                        "bearings.0.inner.profile.lobes=0", "bearings.0.outer.profile.lobes=0"})
+                        "bearings.0.inner.profile.lobes=3", "bearings.0.outer.profile.lobes=3"})
     EXPECT_NE(std::find(overrides.begin(), overrides.end(), o), overrides.end()) << o;
   for (const std::string& o : overrides) EXPECT_EQ(o.find("bearings.1."), std::string::npos) << o;
-  EXPECT_EQ(s["designs"][0]["status"], "invalid");
-  EXPECT_EQ(run.exit_code, 3);  // no design could be analysed
+  EXPECT_EQ(s["designs"][0]["status"], "ok") << s["designs"][0]["message"];
+  // A value that makes the only design invalid is refused before any analysis, naming both films' keys.
+  const CliRun invalid = run_whirl(args + " --lobes 0 --json --quiet");
+  EXPECT_EQ(invalid.exit_code, 2) << invalid.err;
+  for (const char* key : {"--set bearings.0.inner.profile.lobes=0", "--set bearings.0.outer.profile.lobes=0"})
+    EXPECT_NE(invalid.err.find(key), std::string::npos) << invalid.err;
 }
 
 TEST(CliScreen, BadOptionsAreInputErrors) {
