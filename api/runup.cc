@@ -39,6 +39,7 @@ RunupRecord::Data runup_of_model(const Model& model, const RunupRequest& request
   options.quiet = true;  // progress goes to request.progress
   options.stop = request.stop;
   options.progress_interval = request.progress_interval_s;
+  options.threads = request.threads;
   // Stopped during the start (reading, equilibrium): no settling phase from rest, which
   // polls no flag; the run ends at its first sample and writes what it has.
   if (request.stop && request.stop->load()) options.settle_time = 0.0;

@@ -49,6 +49,9 @@ while read -r name time unit; do row "rotor $name" "$time $unit"; done \
 
 while read -r name time unit; do row "one whirl cycle, Laval, 300 Hz: $name" "$time $unit"; done \
   < <(bench cycles_bench 'BM_LavalCycle')
+# Two tasks per loop on 1 or 2 threads (threads/work): the run-up's bearing hand-off.
+while read -r name time unit; do row "task team, two tasks: $name" "$time $unit"; done \
+  < <(bench task_team_bench 'BM_TaskTeamTwoTasks')
 
 laval=$root/cases/laval_circular.toml
 turbo=$root/cases/turbocharger_frb_circular.toml
@@ -64,10 +67,12 @@ row "run-up, Laval, short films, 0-4.2 s (through the onset)" \
   "$(wall "$whirl" runup "$laval" --quiet --set runup.duration=4.2 "${short[@]}")"
 row "run-up, Laval, short films, 0-12 s (the whole ramp, massless journals)" \
   "$(wall "$whirl" runup "$laval" --quiet --set runup.duration=12 "${short[@]}")"
-row "run-up, turbocharger, 4 Reynolds films, first 0.2 s (at 20 000 rpm)" \
-  "$(wall "$whirl" runup "$turbo" --quiet --set runup.duration=0.2)"
-row "run-up, Laval, Reynolds 48x12 smooth, 0-4.2 s (through the onset)" \
-  "$(wall "$whirl" runup "$laval" --quiet --set runup.duration=4.2)"
+for threads in 1 2; do
+  row "run-up, turbocharger, 4 Reynolds films, first 0.2 s (at 20 000 rpm), $threads thread(s)" \
+    "$(wall "$whirl" runup "$turbo" --quiet --set runup.duration=0.2 --threads $threads)"
+  row "run-up, Laval, Reynolds 48x12 smooth, 0-4.2 s (through the onset), $threads thread(s)" \
+    "$(wall "$whirl" runup "$laval" --quiet --set runup.duration=4.2 --threads $threads)"
+done
 row "verify, Laval (CI settings: 23 speeds, run-up to 4.2 s)" \
   "$(wall "$whirl" verify "$laval" --quiet --set 'campbell.speeds={from=50,to=600,count=23}' --set runup.duration=4.2)"
 if $long; then
@@ -83,8 +88,10 @@ print("%s to %g s, %.0f s wall, %d steps, %d error-test failures" % (d["status"]
       d["end_time_s"], int(sys.argv[2]) / 1000, s["steps"], s["error_test_failures"]))' \
       "$work/runup.json" "$ms"
   }
-  row "run-up, Laval, Reynolds 48x12 gap grid smooth, 0-12 s (the whole ramp)" \
-    "$(runup_cost "$laval" --set runup.duration=12)"
+  for threads in 1 2; do
+    row "run-up, Laval, Reynolds 48x12 gap grid smooth, 0-12 s (the whole ramp), $threads thread(s)" \
+      "$(runup_cost "$laval" --set runup.duration=12 --threads $threads)"
+  done
   row "run-up, turbocharger, 4 Reynolds films, 0-10 s (20 000 -> 130 000 rpm)" \
     "$(runup_cost "$turbo")"
 fi

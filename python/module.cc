@@ -54,10 +54,11 @@ std::vector<double> speed_list(const py::handle& speeds) {
   return speeds.cast<std::vector<double>>();
 }
 
-RunupRecord run_runup(const Case& c, const std::optional<std::string>& output_dir) {
+RunupRecord run_runup(const Case& c, const std::optional<std::string>& output_dir, int threads) {
   SignalStop stop;
   RunupRequest request;
   if (output_dir) request.output_dir = *output_dir;
+  request.threads = threads;
   stop.attach(request);
   std::optional<RunupRecord> record;
   {
@@ -75,6 +76,7 @@ Verification run_verify(const Case& c, const py::handle& speeds, int threads) {
   VerifyRequest request;
   request.campbell.speeds_hz = speed_list(speeds);
   request.campbell.threads = threads;
+  request.runup.threads = threads;
   stop.attach(request.runup);
   std::optional<Verification> v;
   {
@@ -167,9 +169,10 @@ PYBIND11_MODULE(whirl, m) {
         py::arg("case"), py::arg("designs"), py::arg("threads") = 1,
         "Screens designs, each overrides on the case ({key: value} or 'KEY=VALUE' strings), by\n"
         "the Campbell sweep of the case's speeds; .designs in order, .ranking best first.");
-  m.def("runup", &run_runup, py::arg("case"), py::arg("output_dir") = py::none(),
+  m.def("runup", &run_runup, py::arg("case"), py::arg("output_dir") = py::none(), py::arg("threads") = 1,
         "The nonlinear run-up of the case's [runup] from the equilibrium at its start speed, its\n"
-        "spectrogram and whirl onsets (output_dir: stream runup.csv there). Ctrl-C stops it and\n"
+        "spectrogram and whirl onsets (output_dir: stream runup.csv there; threads: the bearings\n"
+        "evaluated concurrently, the same results). Ctrl-C stops it and\n"
         "raises KeyboardInterrupt whose .result holds what was computed.");
   m.def("verify", &run_verify, py::arg("case"), py::arg("speeds_hz") = py::none(), py::arg("threads") = 1,
         "Campbell sweep and run-up of the case, their onsets compared within [verify].tolerance.\n"

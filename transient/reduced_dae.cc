@@ -21,8 +21,13 @@ std::vector<int> zero_mass_rows(const SparseMatrix& mass) {
 }
 
 ReducedDae::ReducedDae(const Model& model, const SpeedProfile& profile, double massless_mass,
-                       const PerturbationSpec& perturbation)
-    : model_(model), profile_(profile), perturbation_(model, perturbation), workspace_(model.make_workspace()), state_(model.rest_state()) {
+                       const PerturbationSpec& perturbation, int threads)
+    : model_(model),
+      profile_(profile),
+      perturbation_(model, perturbation),
+      workspace_(model.make_workspace()),
+      team_(std::clamp(threads, 1, std::max(static_cast<int>(model.bearings.size()), 1))),
+      state_(model.rest_state()) {
   select_free_dofs();
   reduce_matrices(massless_mass);
   classify_bearings();
@@ -143,7 +148,7 @@ void ReducedDae::external_loads(double t, const ModelState& s) {
 }
 
 void ReducedDae::add_massless_bearing_loads(const ModelState& s, Eigen::VectorXd& f, Eigen::VectorXd& torque) {
-  model_.add_bearing_loads(s, workspace_, f, torque, on_massless_);
+  model_.add_bearing_loads(s, workspace_, f, torque, on_massless_, team_);
 }
 
 void ReducedDae::residual(double t, const double* y, const double* yp, double* res) {
@@ -157,7 +162,7 @@ void ReducedDae::residual(double t, const double* y, const double* yp, double* r
   const Map qp(yp + position_index(0), num_free_), vp(yp + velocity_index(0), num_free_);
   Eigen::Map<Eigen::VectorXd> rq(res + position_index(0), num_free_), rv(res + velocity_index(0), num_free_);
   external_loads(t, s);
-  model_.add_bearing_loads(s, workspace_, force_, torque_, in_residual_);
+  model_.add_bearing_loads(s, workspace_, force_, torque_, in_residual_, team_);
   rq = qp - v;
   rv = mass_ * vp + damping_ * v + s.shaft_speed * (gyroscopic_ * v) + stiffness_ * q;
   for (int k = 0; k < num_free_; ++k) rv(k) -= force_(free_dofs_[k]);

@@ -21,9 +21,10 @@ std::vector<int> zero_mass_rows(const SparseMatrix& mass);
 class ReducedDae {
  public:
   // massless_mass: put on every zero diagonal entry of M (RunupOptions::massless_mass);
-  // perturbation: the seeding force, part of the external loads.
+  // perturbation: the seeding force, part of the external loads; threads: the bearings
+  // evaluated concurrently (RunupOptions::threads).
   ReducedDae(const Model& model, const SpeedProfile& profile, double massless_mass,
-             const PerturbationSpec& perturbation = {});
+             const PerturbationSpec& perturbation = {}, int threads = 1);
 
   const Model& model() const { return model_; }
   const SpeedProfile& profile() const { return profile_; }
@@ -68,6 +69,8 @@ class ReducedDae {
   // The state last set by state_at() (MasslessBalance sets its massless velocities).
   ModelState& state() { return state_; }
   ModelWorkspace& workspace() { return workspace_; }
+  // The threads that evaluate independent bearings together, each on its own workspace.
+  TaskTeam& team() { return team_; }
   void set_massless_velocities(const Eigen::VectorXd& vz);
 
   // Static, unbalance and perturbation loads at (t, s) into external() (and the residual's force and
@@ -93,6 +96,7 @@ class ReducedDae {
   const SpeedProfile& profile_;
   RunupPerturbation perturbation_;
   ModelWorkspace workspace_;
+  TaskTeam team_;
   ModelState state_;
   std::vector<int> free_dofs_, free_index_;
   int num_free_ = 0, num_rings_ = 0;

@@ -31,6 +31,7 @@ void validate(const RunupSpec& spec, const RunupOptions& o) {
   require(o.massless_mass >= 0.0, fmt::format("run-up massless_mass = {} kg; expected >= 0", o.massless_mass));
   require(o.massless_accuracy > 0.0 && o.massless_accuracy <= 1.0,
           fmt::format("run-up massless_accuracy = {}; expected in (0, 1]", o.massless_accuracy));
+  require(o.threads >= 1, fmt::format("run-up threads = {}; expected >= 1", o.threads));
   require(o.progress_interval > 0.0,
           fmt::format("run-up progress_interval = {} s; expected > 0", o.progress_interval));
 }
@@ -205,7 +206,7 @@ RunupResult run_runup(const Model& model, const RunupOptions& options) {
   open_recording(model, spec, options, channels, result);
   const double omega_ref = std::max(profile.max_speed(), 2.0 * std::numbers::pi);
   RunupProblem problem(model, profile, options.massless_mass, spec.atol, spec.rtol, omega_ref, spec.perturbation,
-                       options.massless_accuracy);
+                       options.massless_accuracy, options.threads);
   RunupStatistics& statistics = result.statistics;
   statistics.unknowns = problem.size();
   statistics.sparse = options.linear_solver == LinearSolverKind::kKlu ||

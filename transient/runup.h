@@ -65,6 +65,10 @@ struct RunupOptions {
   // Accuracy of the massless DOFs' nested force balance as a fraction of IDA's velocity
   // tolerance (default 0.1; the reproducibility checks vary it from 0.01 to 0.3).
   double massless_accuracy = 0.1;
+  // Threads that evaluate independent bearings together inside each residual and Newton
+  // matrix (1: all on the caller); the results do not depend on it (docs/numerics.md,
+  // "Run-up: bearings evaluated concurrently").
+  int threads = 1;
   LinearSolverKind linear_solver = LinearSolverKind::kAuto;
   int dense_limit = 100;  // kAuto: dense LU up to this many unknowns, KLU above
 };

@@ -141,18 +141,22 @@ void RunupJacobian::locate_massless_entries() {
     for (int c : massless_columns_) massless_entries_.push_back(position(dae_.velocity_index(k), c));
 }
 
-void RunupJacobian::assemble(double cj, const ModelState& s, ModelWorkspace& ws) {
+void RunupJacobian::assemble(double cj, const ModelState& s, ModelWorkspace& ws, TaskTeam& team) {
   const double omega = s.shaft_speed;
   for (std::size_t p = 0; p < values_.size(); ++p)
     values_[p] = constant_[p] + cj * mass_like_[p] + omega * gyroscopic_[p];
   const Model& model = dae_.model();
-  for (std::size_t b = 0; b < model.bearings.size(); ++b) {
+  coefficients_.resize(model.bearings.size());
+  team.run(static_cast<int>(model.bearings.size()), [&](int b) {
     const BearingPlacement& bp = model.bearings[b];
     // A Newton matrix: forward differences suffice for a floating ring (Bearing::coefficients,
     // half its film solves); a journal's massless velocities near the wall (eps ~ 0.98, whirl
     // cycles) need the central ones for IDA's corrector to converge (docs/numerics.md).
     const Differences differences = bp.bearing->has_ring() ? Differences::kForward : Differences::kCentral;
-    const BearingCoefficients c = bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], differences);
+    coefficients_[b] = bp.bearing->coefficients(bearing_input(bp, s), *ws.bearings[b], differences);
+  });
+  for (std::size_t b = 0; b < model.bearings.size(); ++b) {
+    const BearingCoefficients& c = coefficients_[b];
     const BearingBlock& blk = blocks_[b];
     for (int a = 0; a < blk.outputs; ++a) {
       for (int j = 0; j < blk.inputs; ++j) {

@@ -17,8 +17,9 @@ class RunupJacobian {
 
   const SparseMatrix& pattern() const { return pattern_; }
   const std::vector<double>& values() const { return values_; }  // on pattern(), CSC order
-  // The structural part and the bearings' coefficients at s (ws: their workspaces).
-  void assemble(double cj, const ModelState& s, ModelWorkspace& ws);
+  // The structural part and the bearings' coefficients at s (ws: their workspaces), the
+  // bearings evaluated concurrently on team and added in bearing order.
+  void assemble(double cj, const ModelState& s, ModelWorkspace& ws, TaskTeam& team);
   // The massless rows d(v_Z - v*_Z) = A^-1 dg, A = dg/dv_Z from the assembled rows dg/dy.
   // Throws RecoverableStepError when A is singular (t only for the message).
   void condense_massless(double t);
@@ -45,6 +46,7 @@ class RunupJacobian {
   // J = constant + cj * mass_like + Omega * gyroscopic + bearings, each part on pattern_.
   std::vector<double> constant_, mass_like_, gyroscopic_, values_;
   std::vector<BearingBlock> blocks_;
+  std::vector<BearingCoefficients> coefficients_;  // per bearing, of the last assemble()
   // The columns of the massless rows, the positions of those entries in values_
   // (row-major over massless DOF and column), and of each v_Z among the columns.
   std::vector<int> massless_columns_, massless_velocity_column_;

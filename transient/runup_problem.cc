@@ -5,8 +5,8 @@ namespace whirl {
 
 RunupProblem::RunupProblem(const Model& model, const SpeedProfile& profile, double massless_mass, double atol,
                            double rtol, double omega_ref, const PerturbationSpec& perturbation,
-                           double massless_accuracy)
-    : dae_(model, profile, massless_mass, perturbation),
+                           double massless_accuracy, int threads)
+    : dae_(model, profile, massless_mass, perturbation, threads),
       tolerances_(dae_, atol, rtol, omega_ref),
       massless_(dae_, tolerances_, massless_accuracy),
       jacobian_(dae_) {}
@@ -25,7 +25,7 @@ void RunupProblem::residual(double t, const double* y, const double* yp, double*
 void RunupProblem::jacobian(double t, double cj, const double* y) {
   dae_.external_loads(t, dae_.state_at(t, y));
   if (!massless_.empty()) massless_.solve(t, y);
-  jacobian_.assemble(cj, dae_.state(), dae_.workspace());
+  jacobian_.assemble(cj, dae_.state(), dae_.workspace(), dae_.team());
   jacobian_.condense_massless(t);
 }
 

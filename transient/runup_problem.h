@@ -19,10 +19,10 @@ class RunupProblem {
  public:
   // massless_mass: RunupOptions::massless_mass; atol, rtol: the [runup] tolerances;
   // omega_ref: the highest shaft speed, rad/s; perturbation: the seeding force;
-  // massless_accuracy: MasslessBalance's accuracy.
+  // massless_accuracy: MasslessBalance's accuracy; threads: RunupOptions::threads.
   RunupProblem(const Model& model, const SpeedProfile& profile, double massless_mass, double atol,
                double rtol, double omega_ref, const PerturbationSpec& perturbation = {},
-               double massless_accuracy = MasslessBalance::kDefaultAccuracy);
+               double massless_accuracy = MasslessBalance::kDefaultAccuracy, int threads = 1);
 
   const ReducedDae& dae() const { return dae_; }
   int size() const { return dae_.size(); }

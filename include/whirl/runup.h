@@ -23,6 +23,9 @@ struct RunupRequest {
   std::function<void(const RunupProgressInfo&)> progress;
   double progress_interval_s = 0.5;  // simulated time between progress calls
   std::function<void(const std::string&)> note;  // e.g. "run-up starts from rest: ..."
+  // Threads that evaluate the case's bearings concurrently (1: one thread); the results do
+  // not depend on it.
+  int threads = 1;
 };
 
 struct WhirlEventValue {

@@ -16,6 +16,7 @@ RunupRequest runup_request(const CommandContext& context) {
   if (context.has_out()) request.output_dir = context.out().string();
   install_stop_handlers();  // Ctrl-C ends the run cleanly; other commands just stop
   request.stop = &stop_requested();
+  request.threads = context.options().threads;
   request.note = [&context](const std::string& text) { context.say("whirl: " + text); };
   // The clock starts at the first report: verify makes the request before its Campbell sweep.
   auto start = std::make_shared<std::optional<std::chrono::steady_clock::time_point>>();

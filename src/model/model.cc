@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,6 +54,13 @@ void sum_bearing_loads(const Model& model, const ModelState& s, ModelWorkspace& 
   }
 }
 
+void check_include(const Model& model, const std::vector<bool>& include) {
+  if (include.size() != model.bearings.size())
+    throw std::invalid_argument(fmt::format(
+        "add_bearing_loads: include has {} entries; expected {} (one per bearing)",
+                                            include.size(), model.bearings.size()));
+}
+
 }  // namespace
 
 void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
@@ -64,11 +72,25 @@ void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
 void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws,
                               Eigen::Ref<Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> torque,
                               const std::vector<bool>& include) const {
-  if (include.size() != bearings.size())
-    throw std::invalid_argument(fmt::format(
-        "add_bearing_loads: include has {} entries; expected {} (one per bearing)",
-                                            include.size(), bearings.size()));
+  check_include(*this, include);
   sum_bearing_loads(*this, s, ws, f, torque, &include);
+}
+
+void Model::add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
+                              Eigen::Ref<Eigen::VectorXd> torque, const std::vector<bool>& include,
+                              TaskTeam& team) const {
+  check_include(*this, include);
+  if (std::count(include.begin(), include.end(), true) < 2) return sum_bearing_loads(*this, s, ws, f, torque, &include);
+  ws.outputs.resize(bearings.size());
+  team.run(static_cast<int>(bearings.size()), [&](int b) {
+    if (include[b]) ws.outputs[b] = bearings[b].bearing->evaluate(bearing_input(bearings[b], s), *ws.bearings[b]);
+  });
+  for (std::size_t b = 0; b < bearings.size(); ++b) {
+    if (!include[b]) continue;
+    const BearingPlacement& p = bearings[b];
+    for (std::size_t i = 0; i < p.dofs.size(); ++i) f(p.dofs[i]) += ws.outputs[b].force(i);
+    if (p.ring >= 0) torque(p.ring) += ws.outputs[b].ring_torque;
+  }
 }
 
 void check_state_sizes(const Model& model, const ModelState& s, std::string_view who) {

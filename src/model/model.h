@@ -12,6 +12,7 @@
 
 #include "bearing/bearing.h"
 #include "io/case_spec.h"
+#include "parallel/task_team.h"
 #include "rotor/rotor_model.h"
 
 namespace whirl {
@@ -32,6 +33,7 @@ struct ModelState {
 
 struct ModelWorkspace {
   std::vector<std::unique_ptr<BearingWorkspace>> bearings;
+  std::vector<BearingOutput> outputs;  // per bearing: the last concurrent evaluation's
 };
 
 struct Model {
@@ -54,6 +56,12 @@ struct Model {
   // The same for the bearings b with include[b] only (include has one entry per bearing).
   void add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
                          Eigen::Ref<Eigen::VectorXd> torque, const std::vector<bool>& include) const;
+  // The same with the bearings evaluated concurrently on `team`, each on its own workspace,
+  // and summed in bearing order: the result does not depend on team.size(). Every included
+  // bearing is evaluated even when one throws; then the first one's exception is rethrown.
+  void add_bearing_loads(const ModelState& s, ModelWorkspace& ws, Eigen::Ref<Eigen::VectorXd> f,
+                         Eigen::Ref<Eigen::VectorXd> torque, const std::vector<bool>& include,
+                         TaskTeam& team) const;
   // Unbalance forces at shaft angle phi and speed omega (rad/s), added to f.
   void add_unbalance_loads(double shaft_angle, double omega, double omega_dot,
                            Eigen::Ref<Eigen::VectorXd> f) const;

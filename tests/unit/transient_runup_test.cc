@@ -396,6 +396,44 @@ TEST(Runup, FilmThatClosesEndsTheRunNamingWhereAfterRecordingWhatWasReached) {
   std::filesystem::remove_all(dir);
 }
 
+// The bearings evaluated on two threads (RunupOptions::threads) give the sequential run bit
+// for bit: the short-film Laval run-up through the onset into the oil whip (journals at
+// eps ~ 0.98), its channels and its statistics.
+TEST(Runup, ThreadedRunIsTheSequentialOne) {
+  const Model model = laval_in_films({100.0, 2100.0, 2.0, 12.0, 4.6, 2000.0, ""});
+  RunupOptions o = test::quiet();
+  const RunupResult sequential = run_runup(model, o);
+  o.threads = 2;
+  const RunupResult threaded = run_runup(model, o);
+  ASSERT_EQ(sequential.status, RunupStatus::kCompleted) << sequential.message;
+  ASSERT_EQ(threaded.status, RunupStatus::kCompleted) << threaded.message;
+  const std::vector<double> eps = sequential.recording.column("left.eps");
+  EXPECT_GT(*std::max_element(eps.begin(), eps.end()), 0.9);  // in the whip
+  const std::vector<Channel>& channels = sequential.recording.channels();
+  ASSERT_EQ(channels.size(), threaded.recording.channels().size());
+  for (std::size_t c = 0; c < channels.size(); ++c)
+    EXPECT_EQ(sequential.recording.column(static_cast<int>(c)), threaded.recording.column(static_cast<int>(c))) << channels[c].name;
+  EXPECT_EQ(sequential.statistics.steps, threaded.statistics.steps);
+  EXPECT_EQ(sequential.statistics.massless_balances, threaded.statistics.massless_balances);
+  EXPECT_EQ(sequential.statistics.jacobian_evaluations, threaded.statistics.jacobian_evaluations);
+}
+
+// A film that closes on a team member reaches the run as on one thread: the same closure.
+TEST(Runup, ThreadedRunReportsTheSequentialFilmClosure) {
+  Model model = laval();
+  model.bearings[0].bearing = std::make_unique<ClosingBearing>(2.0 * std::numbers::pi * 120.0);
+  RunupOptions o = test::quiet();
+  o.record = false;
+  const RunupResult sequential = run_runup(model, o);
+  o.threads = 2;
+  const RunupResult threaded = run_runup(model, o);
+  ASSERT_EQ(sequential.status, RunupStatus::kFilmClosed) << sequential.message;
+  ASSERT_EQ(threaded.status, RunupStatus::kFilmClosed) << threaded.message;
+  EXPECT_EQ(threaded.message, sequential.message);
+  EXPECT_EQ(threaded.film_closed->time, sequential.film_closed->time);
+  EXPECT_EQ(threaded.film_closed->bearing, "left");
+}
+
 TEST(Runup, RejectsBadInput) {
   const Model model = laval();
   RunupOptions o = test::quiet();
