@@ -18,6 +18,7 @@ CrossingPoint crossing_point(const Crossing& c) {
 nlohmann::json crossing_json(const Crossing& c) {
   return {{"speed_hz", c.speed_hz}, {"frequency_hz", c.frequency_hz}, {"mode_id", c.mode_id},
           {"to", to_string(c.to)}, {"refined", c.refined}, {"appeared", c.appeared},
+          {"refined_on", c.on_abscissa ? "spectral_abscissa" : "mode"},
           {"label", to_string(c.label)}};
 }
 
@@ -30,6 +31,14 @@ ModeCurve mode_curve(const TrackedMode& m) {
 }
 
 }  // namespace
+
+std::vector<std::string> campbell_near_contact(const CampbellResult& result) {
+  std::vector<std::string> lines;
+  for (const ModalResult& m : result.modal)
+    for (const std::string& film : m.near_contact)
+      lines.push_back(fmt::format("speed {:g} Hz: {}", m.speed_hz, film));
+  return lines;
+}
 
 void check_request_speeds(const std::vector<double>& speeds) {
   for (std::size_t i = 0; i < speeds.size(); ++i)
@@ -51,12 +60,15 @@ nlohmann::json campbell_json(const CampbellResult& result) {
   nlohmann::json failures = nlohmann::json::array();
   for (const SpeedStatus& s : result.status)
     if (!s.ok) failures.push_back(s.message);
+  nlohmann::json near_contact = nlohmann::json::array();
+  for (const std::string& line : campbell_near_contact(result)) near_contact.push_back(line);
   return {{"speeds_hz", result.speeds_hz},
           {"modes", modes},
           {"onset", result.onset ? crossing_json(*result.onset) : nlohmann::json(nullptr)},
           {"onset_below_range", result.onset_below_range},
           {"crossings", crossings},
-          {"failures", failures}};
+          {"failures", failures},
+          {"near_contact", near_contact}};
 }
 
 CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& request) {

@@ -90,6 +90,8 @@ nlohmann::json optional_json(const std::optional<T>& x) {
 }
 
 nlohmann::json campbell_json(const CampbellResult& result);
+// "speed S Hz: <film>" for every film at the contact limit (LinearSystem::near_contact).
+std::vector<std::string> campbell_near_contact(const CampbellResult& result);
 // The keys of README "whirl cycles" but "case".
 nlohmann::json cycles_json(const CyclesResult& result);
 nlohmann::json runup_json(const RunupResult& result, const RunupAnalysis* analysis);

@@ -30,6 +30,7 @@ ModesAtSpeed modes(const Case& c, double speed_hz) {
   out.status = to_string(result.status);
   out.message = result.message;
   out.method = result.method == ModalMethod::kDense ? "dense" : "sparse";
+  out.near_contact = result.near_contact;
   return out;
 }
 
@@ -42,7 +43,8 @@ std::string ModesAtSpeed::to_json(int indent) const {
                                                                      : nlohmann::json(nullptr)},
                     {"whirl", m.whirl}, {"label", m.label}});
   const nlohmann::json summary = {{"case", case_name}, {"speed_hz", speed_hz}, {"modes", list},
-                                  {"stable", stable},  {"status", status},     {"message", message}};
+                                  {"stable", stable},  {"status", status},     {"message", message},
+                                  {"near_contact", near_contact}};
   return summary.dump(indent);
 }
 

@@ -12,6 +12,10 @@
 
 namespace whirl {
 
+// The contact limit of the films: a thinnest film <= (1 - this) c_nom (eps >= this when
+// circular) fails `whirl bearing` and flags a linearization (LinearSystem::near_contact).
+constexpr double kContactEccentricityRatio = 0.99;
+
 struct BearingAnalysisOptions {
   std::vector<double> speeds_hz;             // journal speeds, > 0, solved in this order
   double load = 0.0;                         // N, > 0: the external load on the journal
@@ -23,7 +27,7 @@ struct BearingAnalysisOptions {
   int max_iterations = 50;   // Newton iterations per attempt
   // An equilibrium whose thinnest film is <= (1 - this) c_nom is a failure (for a circular
   // film: eps >= this); lobed films may run at |e| > c_nom where their clearance is larger.
-  double max_eccentricity_ratio = 0.99;
+  double max_eccentricity_ratio = kContactEccentricityRatio;
   // Central-difference step as a fraction of the local gap c - |e| (positions) and of
   // (c - |e|) omega (velocities); see film_coefficients().
   double step_fraction = 1e-3;

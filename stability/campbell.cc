@@ -43,20 +43,36 @@ struct Bracket {
   CrossingDirection to;
 };
 
+// The growth tolerance a crossing is bisected with: 0 when the end that does not grow decays
+// (Re < 0: a real onset, located at Re lambda = 0 exactly), else the decision's own (a neutral
+// mode starting to grow).
+double crossing_tolerance(double calm_real_part, const CampbellOptions& options) {
+  return calm_real_part < 0.0 ? 0.0 : options.modal.growth_tolerance;
+}
+
+// A crossing's own linearizer from the factory; empty when the factory throws, and the
+// crossing then says why (what: which refinement).
+Linearizer crossing_linearizer(const LinearizerFactory& make_linearizer, Crossing& c,
+                               const std::string& what) {
+  try {
+    return make_linearizer();
+  } catch (const std::exception& e) {
+    c.refined = false;
+    c.message = fmt::format("{}: {}", what, e.what());
+    return {};
+  }
+}
+
 // Bisection on the speed: at each midpoint the mode is the one matching the bracket ends
 // best (MAC x continuity with the eigenvalue interpolated between the ends).
-// The crossing gets a linearizer of its own from the factory.
 Crossing refine(const LinearizerFactory& make_linearizer, Bracket b, const CampbellOptions& options) {
   Crossing c;
   c.mode_id = b.mode_id;
   c.to = b.to;
-  Linearizer linearize;
-  try {
-    linearize = make_linearizer();
-  } catch (const std::exception& e) {
-    c.refined = false;
-    c.message = fmt::format("refining crossing of mode {}: {}", b.mode_id, e.what());
-  }
+  const Linearizer linearize =
+      crossing_linearizer(make_linearizer, c, fmt::format("refining crossing of mode {}", b.mode_id));
+  const double tol = crossing_tolerance(b.lo.growing ? b.hi.real_part : b.lo.real_part, options);
+  const auto grows = [tol](const Mode& m) { return growth_margin(m.eigenvalue, tol) > 0.0; };
   while (linearize && b.speed_hi - b.speed_lo > options.speed_tolerance * std::abs(b.speed_hi)) {
     const double mid = 0.5 * (b.speed_lo + b.speed_hi);
     if (!(mid > b.speed_lo && mid < b.speed_hi)) break;  // bracket at machine precision
@@ -86,7 +102,7 @@ Crossing refine(const LinearizerFactory& make_linearizer, Bracket b, const Campb
       break;
     }
     const Mode& m = r.modes[best];
-    if ((m.real_part < 0.0) == (b.lo.real_part < 0.0)) {
+    if (grows(m) == grows(b.lo)) {
       b.speed_lo = mid;
       b.lo = m;
     } else {
@@ -94,11 +110,80 @@ Crossing refine(const LinearizerFactory& make_linearizer, Bracket b, const Campb
       b.hi = m;
     }
   }
-  // Zero of the real part interpolated linearly in the final bracket.
-  const double t = b.lo.real_part / (b.lo.real_part - b.hi.real_part);
+  // Zero of the growth margin interpolated linearly in the final bracket.
+  const double m_lo = growth_margin(b.lo.eigenvalue, tol), m_hi = growth_margin(b.hi.eigenvalue, tol);
+  const double t = m_lo / (m_lo - m_hi);
   c.speed_hz = b.speed_lo + t * (b.speed_hi - b.speed_lo);
   c.frequency_hz = b.lo.frequency_hz + t * (b.hi.frequency_hz - b.lo.frequency_hz);
   c.label = (t < 0.5 ? b.lo : b.hi).label;
+  return c;
+}
+
+// The spectral abscissa as a growth margin: the largest growth_margin over the modes
+// (-inf without modes) and the index of the mode attaining it (-1 without modes).
+struct Abscissa {
+  double margin = -std::numeric_limits<double>::infinity();
+  int mode = -1;
+};
+
+Abscissa abscissa(const std::vector<Mode>& modes, double growth_tolerance) {
+  Abscissa a;
+  for (size_t j = 0; j < modes.size(); ++j) {
+    const double m = growth_margin(modes[j].eigenvalue, growth_tolerance);
+    if (m > a.margin) a = {m, static_cast<int>(j)};
+  }
+  return a;
+}
+
+// A verdict change (some reported mode grows) between two speeds that no tracked mode
+// explains; mode_id is the most growing mode at the unstable end.
+struct AbscissaBracket {
+  double speed_lo, speed_hi;
+  std::vector<Mode> lo, hi;
+  int mode_id;
+  CrossingDirection to;
+};
+
+// Bisection on the speed of the verdict, re-linearizing at each midpoint; the crossing is the
+// zero of the spectral abscissa interpolated linearly in the final bracket, with the frequency
+// and label of the most growing mode at its unstable end.
+Crossing refine_on_abscissa(const LinearizerFactory& make_linearizer, AbscissaBracket b,
+                            const CampbellOptions& options) {
+  Crossing c;
+  c.mode_id = b.mode_id;
+  c.to = b.to;
+  c.on_abscissa = true;
+  const Linearizer linearize = crossing_linearizer(
+      make_linearizer, c, fmt::format("refining the verdict change of mode {}", b.mode_id));
+  const bool lo_grows = b.to == CrossingDirection::kToStable;
+  const double tol = crossing_tolerance(abscissa(lo_grows ? b.hi : b.lo, 0.0).margin, options);
+  while (linearize && b.speed_hi - b.speed_lo > options.speed_tolerance * std::abs(b.speed_hi)) {
+    const double mid = 0.5 * (b.speed_lo + b.speed_hi);
+    if (!(mid > b.speed_lo && mid < b.speed_hi)) break;  // bracket at machine precision
+    SpeedStatus status;
+    ModalResult r = solve_at(linearize, mid, options.modal, status);
+    if (!status.ok) {
+      c.refined = false;
+      c.message = fmt::format("refining the verdict change of mode {}: {}", b.mode_id, status.message);
+      break;
+    }
+    if ((abscissa(r.modes, tol).margin > 0.0) == lo_grows) {
+      b.speed_lo = mid;
+      b.lo = std::move(r.modes);
+    } else {
+      b.speed_hi = mid;
+      b.hi = std::move(r.modes);
+    }
+  }
+  const Abscissa a_lo = abscissa(b.lo, tol), a_hi = abscissa(b.hi, tol);
+  // A side without modes has no finite abscissa: the crossing is then at that side.
+  const double t = !std::isfinite(a_lo.margin) ? 0.0
+                   : !std::isfinite(a_hi.margin) ? 1.0
+                                                 : a_lo.margin / (a_lo.margin - a_hi.margin);
+  c.speed_hz = b.speed_lo + t * (b.speed_hi - b.speed_lo);
+  const Mode& growing = lo_grows ? b.lo[a_lo.mode] : b.hi[a_hi.mode];
+  c.frequency_hz = growing.frequency_hz;
+  c.label = growing.label;
   return c;
 }
 
@@ -236,7 +321,7 @@ SweepCrossings fill_tracked_modes(const GoodSweep& g, int count, CampbellResult&
       t.log_decrement[k] = m.log_decrement;
       t.whirl[k] = m.whirl;
       t.label[k] = m.label;
-      if (last[id] < 0 && gi > 0 && m.real_part >= 0.0) {
+      if (last[id] < 0 && gi > 0 && m.growing) {
         // A mode that enters the reported set already unstable has no bracket of its own:
         // the onset lies between the previous speed and this one, at this resolution.
         Crossing c{g.speeds_hz[gi], m.frequency_hz, id, CrossingDirection::kToUnstable, false,
@@ -250,15 +335,55 @@ SweepCrossings fill_tracked_modes(const GoodSweep& g, int count, CampbellResult&
         const int gp = last[id];
         const auto& prev_ids = sweep.ids[gp];
         const Mode& p = g.modes[gp][std::find(prev_ids.begin(), prev_ids.end(), id) - prev_ids.begin()];
-        if ((p.real_part < 0.0) != (m.real_part < 0.0))
+        if (p.growing != m.growing)
           found.brackets.push_back({g.speeds_hz[gp], g.speeds_hz[gi], p, m, id,
-                                    m.real_part < 0.0 ? CrossingDirection::kToStable
-                                                      : CrossingDirection::kToUnstable});
+                                    m.growing ? CrossingDirection::kToUnstable
+                                              : CrossingDirection::kToStable});
       }
       last[id] = static_cast<int>(gi);
     }
   }
   return found;
+}
+
+bool any_growing(const std::vector<Mode>& modes) {
+  return std::any_of(modes.begin(), modes.end(), [](const Mode& m) { return m.growing; });
+}
+
+// The verdict changes between consecutive good speeds without a refined tracked crossing of
+// that direction between them.
+std::vector<AbscissaBracket> unexplained_changes(const GoodSweep& g, const CampbellOptions& options,
+                                                 const std::vector<Crossing>& crossings) {
+  std::vector<AbscissaBracket> out;
+  for (size_t gi = 1; gi < g.index.size(); ++gi) {
+    const bool before = any_growing(g.modes[gi - 1]), after = any_growing(g.modes[gi]);
+    if (before == after) continue;
+    const double lo = g.speeds_hz[gi - 1], hi = g.speeds_hz[gi];
+    const CrossingDirection to = after ? CrossingDirection::kToUnstable : CrossingDirection::kToStable;
+    const bool explained = std::any_of(crossings.begin(), crossings.end(), [&](const Crossing& c) {
+      return c.refined && c.to == to && c.speed_hz >= lo && c.speed_hz <= hi;
+    });
+    if (explained) continue;
+    const size_t unstable = after ? gi : gi - 1;
+    const int j = abscissa(g.modes[unstable], options.modal.growth_tolerance).mode;
+    out.push_back({lo, hi, g.modes[gi - 1], g.modes[gi], g.tracked.ids[unstable][j], to});
+  }
+  return out;
+}
+
+// Refines the unexplained verdict changes on the spectral abscissa; their crossings replace
+// the unrefined ones (modes that appeared unstable, lost brackets) of the same direction there.
+void refine_unexplained_changes(const LinearizerFactory& make_linearizer, const GoodSweep& g,
+                                const CampbellOptions& options, std::vector<Crossing>& crossings) {
+  const std::vector<AbscissaBracket> changes = unexplained_changes(g, options, crossings);
+  std::vector<Crossing> refined(changes.size());
+  parallel_for(static_cast<int>(changes.size()), options.threads,
+               [&](int i) { refined[i] = refine_on_abscissa(make_linearizer, changes[i], options); });
+  for (const AbscissaBracket& b : changes)
+    std::erase_if(crossings, [&b](const Crossing& c) {
+      return !c.refined && c.to == b.to && c.speed_hz >= b.speed_lo && c.speed_hz <= b.speed_hi;
+    });
+  crossings.insert(crossings.end(), refined.begin(), refined.end());
 }
 
 // The onset: the least-frequency mode unstable at the first good speed (below the range),
@@ -267,7 +392,7 @@ void find_onset(const GoodSweep& g, CampbellResult& out) {
   if (!g.index.empty()) {
     for (size_t j = 0; j < g.modes[0].size(); ++j) {
       const Mode& m = g.modes[0][j];
-      if (m.real_part >= 0.0 && (!out.onset || m.frequency_hz < out.onset->frequency_hz)) {
+      if (m.growing && (!out.onset || m.frequency_hz < out.onset->frequency_hz)) {
         out.onset = Crossing{g.speeds_hz[0], m.frequency_hz, g.tracked.ids[0][j],
                              CrossingDirection::kToUnstable, false,
                              fmt::format("mode {} is unstable at the first speed {:g} Hz",
@@ -302,6 +427,7 @@ CampbellResult run_campbell(const LinearizerFactory& make_linearizer, const Camp
   parallel_for(static_cast<int>(found.brackets.size()), options.threads,
                [&](int i) { out.crossings[i] = refine(make_linearizer, found.brackets[i], options); });
   out.crossings.insert(out.crossings.end(), found.appeared.begin(), found.appeared.end());
+  refine_unexplained_changes(make_linearizer, good, options, out.crossings);
   std::stable_sort(out.crossings.begin(), out.crossings.end(),
                    [](const Crossing& a, const Crossing& b) { return a.speed_hz < b.speed_hz; });
   find_onset(good, out);

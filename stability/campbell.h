@@ -1,7 +1,8 @@
 // Campbell sweep: modal solutions over a list of speeds (in parallel), tracked modes, and the
-// speeds where a tracked mode's real part changes sign (onset of instability and
-// re-stabilisation), each refined by bisection on the speed with re-linearization
-// (docs/design.md §4.7).
+// speeds where a tracked mode starts or stops growing (onset of instability and
+// re-stabilisation), each refined by bisection on the speed with re-linearization; where the
+// verdict (some mode grows) changes between two speeds and no tracked mode pairs across, the
+// bisection runs on the spectral abscissa instead (docs/design.md §4.7).
 #pragma once
 
 #include <functional>
@@ -27,9 +28,13 @@ struct Crossing {
   // last bracket linearly in the real part.
   bool refined = true;
   std::string message;
-  // true: the mode entered the reported set already unstable at speed_hz (no bracket to
-  // refine; the onset lies between the previous speed and speed_hz).
+  // true: the mode entered the reported set already unstable at speed_hz while another mode
+  // was unstable before it (no bracket to refine; the verdict did not change).
   bool appeared = false;
+  // true: refined by bisection on the spectral abscissa (the largest growth margin over the
+  // reported modes, modal_solver.h) because no tracked mode pairs across the bracket where
+  // the verdict changes; mode_id is then the most growing mode at the unstable grid speed.
+  bool on_abscissa = false;
   ModeLabel label = ModeLabel::kNone;  // of the crossing mode at speed_hz
 };
 

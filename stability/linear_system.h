@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/SparseCore>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct LinearSystem {
   Eigen::SparseMatrix<double> strain_stiffness;
   std::vector<std::pair<int, int>> journal_pairs;
   std::vector<std::pair<int, int>> ring_pairs;
+  // The films of the operating point at the contact limit (thinner than (1 - 0.99) c, where
+  // `whirl bearing` fails with eccentricity_limit), one line each: linearized, but flagged.
+  std::vector<std::string> near_contact;
 };
 
 }  // namespace whirl

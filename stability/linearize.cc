@@ -30,12 +30,31 @@ SparseMatrix strain_stiffness(const Model& model, int n) {
   return k;
 }
 
+// One line per film of the bearing thinner than (1 - max_eccentricity_ratio) of its clearance.
+void flag_near_contact(const BearingPlacement& p, const BearingOutput& out, double max_ratio,
+                       std::vector<std::string>& lines) {
+  const std::vector<double> clearances = p.bearing->clearances();
+  for (size_t f = 0; f < clearances.size() && f < 2; ++f) {
+    const double limit = (1.0 - max_ratio) * clearances[f];
+    if (out.min_thickness[f] > limit) continue;
+    const char* film = clearances.size() == 1 ? "" : (f == 0 ? " inner film" : " outer film");
+    lines.push_back(fmt::format("bearing '{}'{}: minimum film {:.3g} m <= (1 - {:g}) c = {:.3g} m "
+                                "(eccentricity ratio {:.4f}), where `whirl bearing` stops with "
+                                "eccentricity_limit",
+                                p.bearing->name(), film, out.min_thickness[f], max_ratio, limit,
+                                out.eccentricity_ratio[f]));
+  }
+}
+
 }  // namespace
 
 LinearSystem linearize(const Model& model, const ModelState& state, ModelWorkspace& workspace,
                        const LinearizeOptions& options) {
   const int np = model.num_positions, nr = model.num_rings, n = np + nr;
   check_state_sizes(model, state, "linearize");
+  if (!(options.max_eccentricity_ratio > 0.0 && options.max_eccentricity_ratio < 1.0))
+    throw std::invalid_argument(fmt::format(
+        "linearize: max_eccentricity_ratio = {:g}; expected in (0, 1)", options.max_eccentricity_ratio));
   if (!(options.penalty_stiffness > 0.0))
     throw std::invalid_argument(fmt::format(
         "linearize: penalty_stiffness = {:g} N/m; expected > 0", options.penalty_stiffness));
@@ -72,6 +91,12 @@ LinearSystem linearize(const Model& model, const ModelState& state, ModelWorkspa
 
   LinearSystem s;
   s.speed_hz = omega / (2.0 * std::numbers::pi);
+  for (size_t b = 0; b < model.bearings.size(); ++b) {
+    const BearingPlacement& p = model.bearings[b];
+    if (p.bearing->clearances().empty()) continue;
+    flag_near_contact(p, p.bearing->evaluate(bearing_input(p, state), *workspace.bearings[b]),
+                      options.max_eccentricity_ratio, s.near_contact);
+  }
   for (int d : model.rotor.fixed_dofs) {
     k.emplace_back(d, d, options.penalty_stiffness);
     s.penalty_dofs.push_back(d);

@@ -9,12 +9,15 @@
 #pragma once
 
 #include "model/model.h"
+#include "stability/bearing_analysis.h"
 #include "stability/linear_system.h"
 
 namespace whirl {
 
 struct LinearizeOptions {
   double penalty_stiffness = 1e12;  // N/m, CaseSpec::campbell.penalty_stiffness
+  // Films thinner than (1 - this) of their clearance go to LinearSystem::near_contact.
+  double max_eccentricity_ratio = kContactEccentricityRatio;
 };
 
 // state.shaft_speed (rad/s) sets Omega; speed_hz of the result is Omega / 2 pi.

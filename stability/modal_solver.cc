@@ -10,6 +10,7 @@
 #include <string>
 
 #include "stability/pencil_eigenpairs.h"
+#include "stability/ring_speed_condensation.h"
 
 namespace whirl {
 namespace {
@@ -49,18 +50,21 @@ void check_input(const LinearSystem& s, const ModalOptions& o) {
     throw std::invalid_argument("solve_modes: modes = " + std::to_string(o.modes) +
                                 "; expected >= 1");
   if (!(o.shift > 0.0) || !(o.rigid_tolerance >= 0.0) || !(o.infinite_ratio >= 0.0) ||
-      !(o.tolerance > 0.0) || o.max_iterations < 1 || o.dense_max_dofs < 0)
+      !(o.tolerance > 0.0) || o.max_iterations < 1 || o.dense_max_dofs < 0 ||
+      !(o.growth_tolerance >= 0.0 && o.growth_tolerance < 1.0))
     throw std::invalid_argument(
         "solve_modes: options out of range; expected shift > 0, rigid_tolerance >= 0, "
-        "infinite_ratio >= 0, tolerance > 0, max_iterations >= 1, dense_max_dofs >= 0");
+        "infinite_ratio >= 0, tolerance > 0, max_iterations >= 1, dense_max_dofs >= 0, "
+        "0 <= growth_tolerance < 1");
 }
 
 Mode make_mode(std::complex<double> lambda, const Eigen::VectorXcd& q,
-               const std::vector<std::pair<int, int>>& pairs) {
+               const std::vector<std::pair<int, int>>& pairs, double growth_tolerance) {
   Mode mode;
   mode.eigenvalue = lambda;
   mode.frequency_hz = lambda.imag() / (2.0 * std::numbers::pi);
   mode.real_part = lambda.real();
+  mode.growing = growth_margin(lambda, growth_tolerance) > 0.0;
   mode.damping_ratio = -lambda.real() / std::abs(lambda);
   mode.log_decrement = lambda.imag() > 0.0
                            ? -2.0 * std::numbers::pi * lambda.real() / lambda.imag()
@@ -101,7 +105,7 @@ double select_modes(const PencilEigenpairs& pe, const LinearSystem& s, const Mod
       ++result.rigid_filtered;
       continue;
     }
-    Mode mode = make_mode(lambda, pe.shapes.col(i), s.lateral_pairs);
+    Mode mode = make_mode(lambda, pe.shapes.col(i), s.lateral_pairs, o.growth_tolerance);
     if (!s.penalty_dofs.empty() &&
         penalty_share(mode.shape, k_diag, s.penalty_dofs) > o.penalty_energy_fraction)
       penalty.push_back(std::move(mode));
@@ -123,6 +127,17 @@ double select_modes(const PencilEigenpairs& pe, const LinearSystem& s, const Mod
   result.modes = std::move(structural);
   result.penalty_modes = std::move(penalty);
   return top;
+}
+
+// The eigenvectors of the condensed pencil with the ring angles restored (full DOF count).
+Eigen::MatrixXcd expanded_shapes(const RingSpeedCondensation& c, const PencilEigenpairs& pe) {
+  Eigen::MatrixXcd full;
+  for (Eigen::Index j = 0; j < pe.values.size(); ++j) {
+    const Eigen::VectorXcd q = c.expand(pe.values(j), pe.shapes.col(j));
+    if (j == 0) full.resize(q.size(), pe.values.size());
+    full.col(j) = q;
+  }
+  return full;
 }
 
 }  // namespace
@@ -149,7 +164,11 @@ const char* to_string(ModalStatus s) {
 }
 
 bool ModalResult::stable() const {
-  return std::all_of(modes.begin(), modes.end(), [](const Mode& m) { return m.real_part < 0.0; });
+  return std::none_of(modes.begin(), modes.end(), [](const Mode& m) { return m.growing; });
+}
+
+double growth_margin(std::complex<double> lambda, double growth_tolerance) {
+  return lambda.real() - growth_tolerance * std::abs(lambda);
 }
 
 Whirl classify_whirl(const Eigen::VectorXcd& shape,
@@ -171,7 +190,15 @@ ModalResult solve_modes(const LinearSystem& system, const ModalOptions& options)
   check_input(system, options);
   ModalResult result;
   result.speed_hz = system.speed_hz;
-  const int n = static_cast<int>(system.mass.rows());
+  result.near_contact = system.near_contact;
+  // Algebraic ring speeds (J_R = 0) are condensed out before either path (design §4.7).
+  const RingSpeedCondensation condensation(system);
+  const LinearSystem& pencil = condensation.pencil(system);
+  const auto solve_full = [&](PencilEigenpairs pe) {
+    if (!condensation.empty()) pe.shapes = expanded_shapes(condensation, pe);
+    return pe;
+  };
+  const int n = static_cast<int>(pencil.mass.rows());
   // Spectra needs nev <= 2n - 2 and room for the requested pairs; tiny systems go dense.
   const int first_count = 2 * options.modes + static_cast<int>(system.ring_angle_dofs.size()) + 4;
   const bool dense = options.method == ModalMethod::kDense ||
@@ -179,7 +206,7 @@ ModalResult solve_modes(const LinearSystem& system, const ModalOptions& options)
                      first_count > 2 * n - 2;
   if (dense) {
     result.method = ModalMethod::kDense;
-    const PencilEigenpairs pe = dense_eigenpairs(system, options);
+    const PencilEigenpairs pe = solve_full(dense_eigenpairs(pencil, options));
     result.status = pe.status;
     result.message = pe.message;
     select_modes(pe, system, options, result);
@@ -189,7 +216,7 @@ ModalResult solve_modes(const LinearSystem& system, const ModalOptions& options)
   // Ask for more eigenvalues until the selected ones lie inside the radius where the
   // Arnoldi result is provably complete (penalty and rigid modes take slots too).
   for (int count = first_count;; count = std::min(2 * count, 2 * n - 2)) {
-    const PencilEigenpairs pe = sparse_eigenpairs(system, options, count);
+    const PencilEigenpairs pe = solve_full(sparse_eigenpairs(pencil, options, count));
     result.status = pe.status;
     result.message = pe.message;
     const double top = select_modes(pe, system, options, result);

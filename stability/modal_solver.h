@@ -59,6 +59,11 @@ struct ModalOptions {
   // Spectra convergence tolerance (relative, on mu) and iteration limit.
   double tolerance = 1e-10;
   int max_iterations = 1000;
+  // A mode grows (is unstable) when Re(lambda) > growth_tolerance |lambda|, a damping ratio
+  // below -1e-8: 100 x `tolerance`, the sparse path's relative accuracy, so that round-off on
+  // undamped modes (measured up to 6e-11 |lambda|) is neutral (docs/numerics.md, "Stability
+  // decision: a scale-aware threshold").
+  double growth_tolerance = 1e-8;
 };
 
 struct Mode {
@@ -68,6 +73,7 @@ struct Mode {
   double damping_ratio = 0.0;       // -Re / |lambda|
   double log_decrement = 0.0;       // -2 pi Re / Im; +-infinity for an overdamped mode
   Whirl whirl = Whirl::kNone;
+  bool growing = false;             // growth_margin(eigenvalue, growth_tolerance) > 0
   // By where the energy sits (mode_labels.h); kNone for an overdamped mode.
   ModeLabel label = ModeLabel::kNone;
   // Position part of the eigenvector, unit 2-norm, largest component real positive.
@@ -83,9 +89,14 @@ struct ModalResult {
   ModalMethod method = ModalMethod::kDense;  // the path used
   ModalStatus status = ModalStatus::kOk;
   std::string message;              // empty when kOk
+  std::vector<std::string> near_contact;  // LinearSystem::near_contact of the system solved
   bool ok() const { return status == ModalStatus::kOk; }
-  bool stable() const;              // every reported mode has real_part < 0
+  bool stable() const;              // no reported mode is growing
 };
+
+// Re(lambda) - growth_tolerance |lambda|, > 0 for a growing (unstable) mode: the one
+// stability test of modes, campbell, screen and cycles (ModalOptions::growth_tolerance).
+double growth_margin(std::complex<double> lambda, double growth_tolerance);
 
 // Throws std::invalid_argument for inconsistent matrices or options (naming what and the sizes).
 ModalResult solve_modes(const LinearSystem& system, const ModalOptions& options = {});

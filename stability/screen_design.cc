@@ -56,33 +56,20 @@ ScreenDesignResult design_margins(const CampbellResult& c) {
   for (const Crossing& x : c.crossings)
     if (!x.refined) notes.push_back(x.message);
 
-  // Per speed the least damped mode; the least of all; the first speed where one is unstable.
+  // Per speed the least damping ratio over the modes, and the least of all. Whether a design
+  // is unstable is the sweep's onset: every change of the verdict has a crossing (campbell.h).
   const double nan = std::numeric_limits<double>::quiet_NaN();
   double min_ratio = nan, min_speed = nan;
   for (size_t k = 0; k < c.speeds_hz.size(); ++k) {
     double lowest = nan;
-    const TrackedMode* least = nullptr;
     for (const TrackedMode& m : c.modes) {
       const double z = m.damping_ratio[k];
-      if (!std::isnan(z) && (std::isnan(lowest) || z < lowest)) {
-        lowest = z;
-        least = &m;
-      }
+      if (!std::isnan(z) && (std::isnan(lowest) || z < lowest)) lowest = z;
     }
     r.min_damping_curve.push_back(lowest);
     if (!std::isnan(lowest) && (std::isnan(min_ratio) || lowest < min_ratio)) {
       min_ratio = lowest;
       min_speed = c.speeds_hz[k];
-    }
-    // A mode that enters the tracking already unstable has no crossing; the design is still
-    // unstable there, and it must not rank as stable.
-    if (!c.onset && !r.onset_speed_hz && lowest < 0.0) {
-      r.onset_speed_hz = c.speeds_hz[k];
-      r.onset_frequency_hz = least->frequency_hz[k];
-      r.onset_mode_id = least->id;
-      notes.push_back(fmt::format("mode {} is unstable at {:.6g} Hz without a tracked crossing (onset "
-                                  "not refined: the first unstable speed of the sweep)",
-                                  least->id, c.speeds_hz[k]));
     }
   }
   if (c.onset) {

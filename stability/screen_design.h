@@ -20,7 +20,7 @@ struct ScreenDesignResult {
   DesignStatus status = DesignStatus::kOk;
   std::string message;  // why it failed, or notes (unrefined crossings)
   bool stable = false;  // ok and no onset in the speed range
-  // The sweep's onset; without one, the first speed where a mode has a negative damping ratio.
+  // The sweep's onset (every change of its verdict has a crossing, campbell.h).
   std::optional<double> onset_speed_hz;
   // Over all modes and speeds.
   std::optional<double> min_damping_ratio, min_damping_speed_hz;

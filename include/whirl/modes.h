@@ -22,6 +22,10 @@ struct ModesAtSpeed {
   bool ok = false;        // the eigen-solution converged
   std::string status, message;
   std::string method;     // "dense" or "sparse"
+  // Films of the operating point at the contact limit (eps > 0.99 when circular, where
+  // `bearing` fails with eccentricity_limit): the verdict above holds for the linearized
+  // model, which is outside the film model's validity there. One line per film.
+  std::vector<std::string> near_contact;
   std::string to_json(int indent = 2) const;  // `whirl modes --json`
 };
 

@@ -33,6 +33,7 @@ struct BearingOutput {
   double eccentricity_ratio[2] = {0.0, 0.0};
   double friction_torque[2] = {0.0, 0.0};  // on the inner surface of each film, N m
   double max_pressure[2] = {0.0, 0.0};
+  double min_thickness[2] = {0.0, 0.0};  // thinnest film, m
 };
 
 // Jacobians of the local outputs (forces, then the ring torque if any) with respect to

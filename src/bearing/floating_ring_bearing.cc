@@ -115,6 +115,8 @@ BearingOutput FloatingRingBearing::evaluate(const BearingInput& in, BearingWorks
   out.friction_torque[1] = lo.torque_on_inner;
   out.max_pressure[0] = li.max_pressure;
   out.max_pressure[1] = lo.max_pressure;
+  out.min_thickness[0] = li.min_thickness;
+  out.min_thickness[1] = lo.min_thickness;
   return out;
 }
 

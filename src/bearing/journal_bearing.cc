@@ -45,6 +45,7 @@ BearingOutput JournalBearing::evaluate(const BearingInput& in, BearingWorkspace&
   out.eccentricity_ratio[0] = loads.eccentricity_ratio;
   out.friction_torque[0] = loads.torque_on_inner;
   out.max_pressure[0] = loads.max_pressure;
+  out.min_thickness[0] = loads.min_thickness;
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include "command_context.h"
 #include "commands.h"
 #include "list_option.h"
+#include "api/internal.h"
 
 namespace whirl::cli {
 namespace {
@@ -28,6 +29,7 @@ int run_campbell_command(const CampbellCommandOptions& o) {
   for (const SpeedStatus& s : result.status)
     if (!s.ok && ++failed <= 3) context.say("whirl: " + s.message);
   if (failed > 3) context.say(fmt::format("whirl: ... and {} more speeds failed", failed - 3));
+  warn_near_contact(context, campbell_near_contact(result));
   return result.ok() ? kSuccess : kNumericalFailure;
 }
 

@@ -77,4 +77,11 @@ void CommandContext::say(const std::string& line) const {
   fmt::print(stderr, "{}\n", line);
 }
 
+void warn_near_contact(const CommandContext& context, const std::vector<std::string>& films) {
+  for (size_t i = 0; i < films.size() && i < 3; ++i)
+    context.say("whirl: warning: linearized at the contact limit, outside the film model's "
+                "validity: " + films[i]);
+  if (films.size() > 3) context.say(fmt::format("whirl: warning: ... and {} more films at the contact limit", films.size() - 3));
+}
+
 }  // namespace whirl::cli

@@ -68,4 +68,8 @@ class CommandContext {
   mutable std::chrono::steady_clock::time_point last_progress_{};
 };
 
+// "whirl: warning:" lines on stderr (unless --quiet) for films linearized at the contact limit
+// (LinearSystem::near_contact): at most 3, then how many more.
+void warn_near_contact(const CommandContext& context, const std::vector<std::string>& films);
+
 }  // namespace whirl::cli

@@ -32,6 +32,7 @@ int run_modes(const ModesOptions& o) {
     }
   }
   context.finish("modes", nlohmann::json::parse(result.to_json()));
+  warn_near_contact(context, result.near_contact);
   if (!result.ok) throw NumericalFailure(fmt::format("eigen-solution at {} Hz: {}", o.speed_hz, result.message));
   return kSuccess;
 }

@@ -198,7 +198,8 @@ TEST(Campbell, UnstableAtFirstSpeed) {
 // Two uncoupled oscillators, only the lowest mode reported: a stable one at 10 Hz and a
 // negatively damped one whose frequency 20 - 0.2 s (Hz, s = speed in Hz) falls below 10 Hz
 // above s = 50. The unstable mode enters the reported set already unstable at the first
-// speed above 50: that is the onset, at the sweep's resolution (it has no bracket).
+// speed above 50, without a bracket of its own: the verdict changes there, so the onset is
+// bisected on the spectral abscissa down to s = 50, where the reported mode changes.
 TEST(Campbell, ModeEnteringTheReportedSetUnstableIsTheOnset) {
   const auto linearize = [](double speed_hz) {
     const double w_a = 2 * std::numbers::pi * 10.0, w_b = 2 * std::numbers::pi * (20.0 - 0.2 * speed_hz);
@@ -220,9 +221,36 @@ TEST(Campbell, ModeEnteringTheReportedSetUnstableIsTheOnset) {
   o.modal.modes = 1;
   const CampbellResult r = run_campbell(linearize, o);
   ASSERT_TRUE(r.onset.has_value());
-  EXPECT_DOUBLE_EQ(r.onset->speed_hz, 55.0);
-  EXPECT_TRUE(r.onset->appeared);
+  EXPECT_NEAR(r.onset->speed_hz, 50.0, 1e-6);
+  EXPECT_TRUE(r.onset->refined);
+  EXPECT_TRUE(r.onset->on_abscissa);
+  EXPECT_FALSE(r.onset->appeared);
   EXPECT_FALSE(r.onset_below_range);
+  EXPECT_TRUE(r.ok());
+}
+
+// One oscillator, frequency 10 + 0.005 s^2 Hz (s = speed in Hz) and damping 30 - 0.2 s
+// (1/s), unstable above s = 150. On the grid 10, 100, 190 Hz the frequency triples between
+// speeds, so tracking cannot pair the mode (the coarse-grid probe of laval_circular.toml);
+// the onset is still bisected on the spectral abscissa to 150 Hz, not the grid's 190 Hz. The
+// growth tolerance moves it by 2e-8 |lambda| / 0.2 (1/s per Hz) ~ 1e-4 Hz.
+TEST(Campbell, VerdictChangeWithoutATrackedPairIsRefinedOnTheAbscissa) {
+  const auto linearize = [](double speed_hz) {
+    const double w = 2 * std::numbers::pi * (10.0 + 0.005 * speed_hz * speed_hz);
+    return test::dense_system(Eigen::MatrixXd::Ones(1, 1),
+                              Eigen::MatrixXd::Constant(1, 1, 30.0 - 0.2 * speed_hz),
+                              Eigen::MatrixXd::Constant(1, 1, w * w), {}, speed_hz);
+  };
+  CampbellOptions o;
+  o.speeds_hz = {10.0, 100.0, 190.0};
+  o.modal.modes = 1;
+  const CampbellResult r = run_campbell(linearize, o);
+  ASSERT_TRUE(r.onset.has_value());
+  EXPECT_NEAR(r.onset->speed_hz, 150.0, 1e-3);
+  EXPECT_NEAR(r.onset->frequency_hz, 10.0 + 0.005 * 150.0 * 150.0, 1e-3);
+  EXPECT_TRUE(r.onset->refined);
+  EXPECT_TRUE(r.onset->on_abscissa);
+  ASSERT_EQ(r.crossings.size(), 1u);  // the unrefined "appeared" crossing at 190 Hz is replaced
   EXPECT_TRUE(r.ok());
 }
 

@@ -59,7 +59,25 @@ TEST(ModalSolver, FixedChainMatchesClosedFormOnBothPaths) {
       Eigen::VectorXcd exact(n);
       for (int i = 0; i < n; ++i) exact(i) = std::sin((i + 1) * (j + 1) * kPi / (n + 1));
       EXPECT_GT(mac(exact, r.modes[j].shape), 1.0 - 1e-9);
+      // Undamped: the round-off real part (either sign) is neutral, not growth.
+      EXPECT_FALSE(r.modes[j].growing) << "Re " << r.modes[j].real_part;
     }
+    EXPECT_TRUE(r.stable());
+  }
+}
+
+// The stability test Re(lambda) > growth_tolerance |lambda| on one oscillator of damping
+// ratio zeta: zeta = -1e-6 grows, +1e-6 and -1e-9 (round-off size, inside 1e-8) do not.
+TEST(ModalSolver, GrowthNeedsADampingRatioBelowMinusTheTolerance) {
+  const double w = 2 * kPi * 50.0;
+  for (const auto& [zeta, grows] : {std::pair{-1e-6, true}, {1e-6, false}, {-1e-9, false}}) {
+    const ModalResult r = solve_modes(test::dense_system(Eigen::MatrixXd::Identity(1, 1),
+                                                         Eigen::MatrixXd::Constant(1, 1, 2 * zeta * w),
+                                                         Eigen::MatrixXd::Constant(1, 1, w * w)));
+    ASSERT_EQ(r.modes.size(), 1u);
+    EXPECT_EQ(r.modes[0].growing, grows) << "zeta " << zeta;
+    EXPECT_EQ(r.stable(), !grows);
+    EXPECT_NEAR(growth_margin(r.modes[0].eigenvalue, 1e-8), -zeta * w - 1e-8 * w, 1e-12 * w);
   }
 }
 

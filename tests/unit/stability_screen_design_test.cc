@@ -42,13 +42,15 @@ TEST(ScreenDesign, MarginsOfAStableSweep) {
   EXPECT_TRUE(r.message.empty());
 }
 
-TEST(ScreenDesign, AModeUnstableWithoutACrossingIsTheOnset) {
-  const ScreenDesignResult r = design_margins(two_modes(-0.01));
-  EXPECT_FALSE(r.stable);
-  EXPECT_EQ(*r.onset_speed_hz, 300.0);
-  EXPECT_EQ(*r.onset_frequency_hz, 81.0);
-  EXPECT_EQ(*r.onset_mode_id, 1);
-  EXPECT_NE(r.message.find("mode 1 is unstable at 300 Hz without a tracked crossing"), std::string::npos);
+// The verdict is the sweep's (run_campbell gives every growing mode an onset): a round-off
+// damping ratio of an undamped mode (-7e-19, the probe's tab.toml) does not make a design
+// unstable, as the negative damping ratio once did.
+TEST(ScreenDesign, ANeutralModeWithoutAnOnsetIsStable) {
+  const ScreenDesignResult r = design_margins(two_modes(-7e-19));
+  EXPECT_TRUE(r.stable);
+  EXPECT_FALSE(r.onset_speed_hz);
+  EXPECT_EQ(*r.min_damping_ratio, -7e-19);
+  EXPECT_TRUE(r.message.empty());
 }
 
 TEST(ScreenDesign, TheSweepsOnsetWinsAndFailedSpeedsAreCounted) {
