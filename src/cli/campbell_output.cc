@@ -67,7 +67,8 @@ std::string describe_onset(const CampbellResult& result) {
   for (const Crossing& c : result.crossings)
     text += fmt::format("  crossing to {:<8} at {:.6g} Hz, mode {}{} at {:.6g} Hz{}\n", to_string(c.to),
                         c.speed_hz, c.mode_id, label_suffix(c.label), c.frequency_hz,
-                        c.refined ? "" : " (not refined)");
+                        !c.refined ? (c.appeared ? " (appeared unstable: not refined)" : " (not refined)")
+                        : c.on_abscissa ? " (refined on the spectral abscissa)" : "");
   return text;
 }
 
