@@ -11,7 +11,7 @@
 
 #include "model/model.h"
 #include "transient/runup_perturbation.h"
-#include "transient/speed_profile.h"
+#include "model/speed_profile.h"
 
 namespace whirl {
 

@@ -12,7 +12,7 @@
 
 #include "model/model.h"
 #include "stability/periodic_orbit.h"
-#include "transient/speed_profile.h"
+#include "model/speed_profile.h"
 
 namespace whirl {
 

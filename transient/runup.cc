@@ -14,7 +14,7 @@
 
 #include "transient/ida_session.h"
 #include "transient/runup_problem.h"
-#include "transient/speed_profile.h"
+#include "model/speed_profile.h"
 #include "units/rotation.h"
 
 namespace whirl {

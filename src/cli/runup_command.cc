@@ -2,6 +2,7 @@
 // onsets, orbits and histories.
 #include <fmt/format.h>
 
+#include "model/speed_profile.h"
 #include "api/case_requirements.h"
 #include "command_context.h"
 #include "commands.h"
@@ -23,7 +24,7 @@ struct RunupCommandOptions {
 // --orbits within the run's speeds: an orbit "at 100 Hz" of a run from 150 Hz would be drawn
 // at the start, mislabelled.
 void check_orbit_speeds(const RunupCommandOptions& o, const std::vector<double>& orbits, const CaseSpec& spec) {
-  const auto [lo, hi] = runup_speed_range(spec.runup);
+  const auto [lo, hi] = SpeedProfile(spec.runup).reached_speeds_hz(spec.runup.duration);
   for (double s : orbits)
     if (s < lo || s > hi)
       throw InputError(fmt::format("--orbits = '{}'; expected speeds within the run's range {} to {} Hz "

@@ -13,14 +13,6 @@ std::string node_label(const RotorSpec& rotor, int node) {
   return name.empty() ? fmt::format("node {}", node + 1) : name;
 }
 
-std::pair<double, double> runup_speed_range(const RunupSpec& runup) {
-  if (runup.profile != SpeedProfileKind::kTable)
-    return std::minmax(runup.speed_start_hz, runup.speed_end_hz);
-  if (runup.table_speeds_hz.empty()) return {0.0, 0.0};
-  const auto [lo, hi] = std::minmax_element(runup.table_speeds_hz.begin(), runup.table_speeds_hz.end());
-  return {*lo, *hi};
-}
-
 std::set<int> recorded_nodes(const CaseSpec& spec) {
   const RotorSpec& rotor = spec.rotor;
   std::set<int> marked;

@@ -235,10 +235,6 @@ struct CaseSpec {
   std::vector<std::string> notes;
 };
 
-// The lowest and highest shaft speed of the run-up's profile, Hz (speed_start and speed_end,
-// or the table's speeds; the ramp's end counts even where the run stops short of it).
-std::pair<double, double> runup_speed_range(const RunupSpec& runup);
-
 // Name of node i for messages: its name, or "node N" (1-based).
 std::string node_label(const RotorSpec& rotor, int node);
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "io/case_parts.h"
+#include "model/speed_profile.h"
 
 namespace whirl::case_io {
 
@@ -112,12 +113,16 @@ void read_perturbation(Section s, const RotorSpec& rotor, PerturbationSpec& p) {
   s.finish();
 }
 
-// sample_rate >= 2 x the run's highest shaft speed: the 1X response and every subsynchronous
-// whirl lie at or below the Nyquist frequency, so the spectrogram cannot alias them (a
-// 93 Hz whirl sampled at 150 Hz read 56.5 Hz). The ramp's top speed counts even where
-// ramp_end > duration stops the run short of it.
+// sample_rate >= 2 x the highest shaft speed the run reaches within its duration: the 1X
+// response and every subsynchronous whirl lie at or below the Nyquist frequency, so the
+// spectrogram cannot alias them (a 93 Hz whirl sampled at 150 Hz read 56.5 Hz).
 void check_sample_rate(Section& s, const RunupSpec& r) {
-  const double top_hz = runup_speed_range(r).second;
+  double top_hz = 0.0;
+  try {
+    top_hz = SpeedProfile(r).reached_speeds_hz(r.duration).second;
+  } catch (const std::invalid_argument&) {
+    return;  // the profile's own keys are reported where they are read
+  }
   if (r.sample_rate >= 2.0 * top_hz) return;
   const auto* n = s.get("sample_rate");
   s.context().add(n != nullptr ? *n : s.table(),

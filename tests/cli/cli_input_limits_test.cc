@@ -31,6 +31,11 @@ TEST(CliInputLimits, SampleRateBelowTwiceTheTopSpeedIsRefused) {
                  {"--set runup.sample_rate=519: runup.sample_rate = 519 Hz; expected >= 2 x the run's highest "
                   "shaft speed (260 Hz), 520 Hz"});
   EXPECT_EQ(run_whirl("check " + rigid() + " --set runup.sample_rate=520").exit_code, 0);
+  // A run cut short by its duration is judged by the speed it reaches: 200 Hz at 1 s of the
+  // 50 Hz/s ramp.
+  const std::string short_run = " --set runup.ramp_end=2.2 --set runup.duration=1.0 --set runup.sample_rate=";
+  EXPECT_EQ(run_whirl("check " + rigid() + short_run + "400").exit_code, 0);
+  expect_refused(run_whirl("check " + rigid() + short_run + "399"), {"(200 Hz), 400 Hz"});
   // The default rate (20 kHz) is named as such when the run is faster than 10 kHz.
   const std::string path = source_case("jeffcott_cross_coupled.toml");
   expect_refused(run_whirl("check " + path +

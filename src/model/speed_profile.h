@@ -4,6 +4,7 @@
 // Before t = 0 the speed is held at its value at t = 0 (used for settling).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "io/case_spec.h"
@@ -21,6 +22,8 @@ class SpeedProfile {
   double acceleration(double t) const;  // rad/s^2
   double angle(double t) const;         // rad, integral of speed from 0 to t
   double max_speed() const;             // rad/s over all t
+  // The lowest and highest speed over [0, until], Hz: what a run of that duration reaches.
+  std::pair<double, double> reached_speeds_hz(double until) const;
   // Times where the acceleration jumps (ramp ends, table knots); the integrator stops there.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
 

@@ -1,5 +1,5 @@
 // Speed profiles of run-ups; see speed_profile.h.
-#include "transient/speed_profile.h"
+#include "model/speed_profile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -151,6 +151,20 @@ double SpeedProfile::angle(double t) const {
 double SpeedProfile::max_speed() const {
   if (kind_ == SpeedProfileKind::kTable) return *std::max_element(omegas_.begin(), omegas_.end());
   return std::max(omega_start_, omega_end_);
+}
+
+// Every kind is monotone between its breakpoints, so the extremes lie at 0, until or a
+// breakpoint before it.
+std::pair<double, double> SpeedProfile::reached_speeds_hz(double until) const {
+  double lo = speed(0.0), hi = lo;
+  for (double t : breakpoints_) {
+    if (t > until) break;
+    lo = std::min(lo, speed(t));
+    hi = std::max(hi, speed(t));
+  }
+  lo = std::min(lo, speed(until));
+  hi = std::max(hi, speed(until));
+  return {lo / (2.0 * std::numbers::pi), hi / (2.0 * std::numbers::pi)};
 }
 
 }  // namespace whirl

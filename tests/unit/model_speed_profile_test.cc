@@ -1,8 +1,8 @@
-// Speed profiles (transient/speed_profile.h): the closed forms of speed, acceleration and
+// Speed profiles (model/speed_profile.h): the closed forms of speed, acceleration and
 // angle. References: paper eq. (A1) for the cosine ramp; the angle is checked against an
 // independent composite Simpson quadrature of speed(t) and the acceleration against a
 // central difference of speed(t).
-#include "transient/speed_profile.h"
+#include "model/speed_profile.h"
 
 #include <gtest/gtest.h>
 
@@ -34,6 +34,26 @@ RunupSpec ramp(SpeedProfileKind kind) {
   s.hold = 2.0;
   s.ramp_end = 12.0;
   return s;
+}
+
+// What a run of a given duration reaches: the linear ramp 100 -> 2100 Hz over 2..12 s is at
+// 900 Hz at 6 s; a table run-down between its knots; the cosine ramp by eq. (A1).
+TEST(SpeedProfile, ReachedSpeedsStopAtTheDuration) {
+  const SpeedProfile linear(ramp(SpeedProfileKind::kLinear));
+  EXPECT_NEAR(linear.reached_speeds_hz(6.0).first, 100.0, 1e-9);
+  EXPECT_NEAR(linear.reached_speeds_hz(6.0).second, 900.0, 1e-9);
+  EXPECT_NEAR(linear.reached_speeds_hz(1.0).second, 100.0, 1e-9);
+  EXPECT_NEAR(linear.reached_speeds_hz(30.0).second, 2100.0, 1e-9);
+  const SpeedProfile cosine(ramp(SpeedProfileKind::kCosine));
+  EXPECT_NEAR(cosine.reached_speeds_hz(7.0).second, 1100.0, 1e-9);
+  RunupSpec down;
+  down.profile = SpeedProfileKind::kTable;
+  down.table_times = {0.0, 1.0, 3.0};
+  down.table_speeds_hz = {300.0, 500.0, 100.0};
+  const SpeedProfile table(down);
+  EXPECT_NEAR(table.reached_speeds_hz(2.0).first, 300.0, 1e-9);
+  EXPECT_NEAR(table.reached_speeds_hz(2.0).second, 500.0, 1e-9);
+  EXPECT_NEAR(table.reached_speeds_hz(3.0).first, 100.0, 1e-9);
 }
 
 TEST(SpeedProfile, CosineFollowsEquationA1) {
