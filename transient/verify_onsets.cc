@@ -75,8 +75,8 @@ void compare_growth(const RealPart& points, const RunupAnalysis* analysis, Verif
 // The lag-free onset anchored on the damping map: below the lowest measured rate, the nearest
 // speed where Re lambda + growth_offset turns from <= 0 to > 0 (linear between the sweep's
 // points). The rates lie tens of Hz above the onset where the whirl first clears 20x the seed;
-// a straight line through them extrapolates their errors (2 % in the rates, -6 % in the onset
-// of a 25 kg rigid rotor), the map's shape carries them over as offset / slope at its zero.
+// a straight line through them extrapolates their errors over that distance, the map's shape
+// carries them over as offset / slope at its zero (docs/numerics.md).
 std::optional<double> anchored_onset(const RealPart& points, const VerifyResult& v) {
   if (v.growth_rates.empty() || std::isnan(v.growth_offset)) return std::nullopt;
   double hi = v.growth_rates.front().speed_hz;
@@ -118,11 +118,16 @@ double relative(const std::optional<double>& x, const std::optional<double>& ref
 // Why a completed run-up and sweep cannot be compared, else empty: a falling speed, a run
 // that ends before its whirl can show (fewer than kVisibleEfolds by Re lambda), or a whirl
 // without windows of exponential growth where the lag-free onset is compared.
+bool falling_speed(const RunupAnalysis& analysis) {
+  const std::vector<double>& speeds = analysis.spectrogram.speeds_hz;
+  return !speeds.empty() && speeds.back() < speeds.front();
+}
+
 std::string inconclusive_reason(const RunupAnalysis& analysis, const VerifyResult& v) {
   const Spectrogram& s = analysis.spectrogram;
   const double first = s.speeds_hz.empty() ? 0.0 : s.speeds_hz.front();
   const double last = s.speeds_hz.empty() ? 0.0 : s.speeds_hz.back();
-  if (last < first)
+  if (falling_speed(analysis))
     return fmt::format("the run-up's speed falls from {:.1f} to {:.1f} Hz: verify measures the onset on a rising "
                        "speed (a run-down shows the hysteresis of a subcritical onset: whirl cycles --runup)",
                        first, last);
@@ -156,6 +161,10 @@ std::string disagreement(const VerifyResult& v, const RunupAnalysis* analysis) {
     else if (compared)
       parts.push_back(fmt::format("the run-up's {} onset is {:.1f} Hz; the linear analysis finds no onset in its "
                                   "speeds", which, *compared));
+    else if (std::isnan(v.linear_growth_efolds))
+      parts.push_back(fmt::format("the linear onset is {:.1f} Hz but the run-up shows no whirl (it goes past the "
+                                  "Campbell sweep's speeds, so the growth expected over it is not known: extend "
+                                  "[campbell].speeds)", *v.linear_speed_hz));
     else
       parts.push_back(fmt::format("the linear onset is {:.1f} Hz (by Re lambda {:.1f} e-folds of growth over the "
                                   "run-up, up to {:.1f} Hz) but the run-up shows no whirl",
@@ -183,7 +192,7 @@ void judge(const CampbellResult& campbell, const RunupResult& runup, const Runup
   } else if (!campbell.ok()) {
     v.status = VerifyStatus::kCampbellFailed;
     v.message = campbell_failure(campbell);
-  } else if (v.agree) {
+  } else if (v.agree && !(analysis && falling_speed(*analysis))) {
     v.status = VerifyStatus::kAgree;
   } else if (std::string reason = analysis ? inconclusive_reason(*analysis, v) : ""; !reason.empty()) {
     v.status = VerifyStatus::kInconclusive;

@@ -342,7 +342,7 @@ double slowest_unstable_hz(const CampbellResult& campbell, std::size_t k) {
   double slowest = 0.0;
   if (!campbell.status[k].ok) return slowest;
   for (const Mode& m : campbell.modal[k].modes)
-    if (m.real_part > 0.0 && m.frequency_hz > 0.0 && (slowest == 0.0 || m.frequency_hz < slowest))
+    if (m.growing && m.frequency_hz > 0.0 && (slowest == 0.0 || m.frequency_hz < slowest))
       slowest = m.frequency_hz;
   return slowest;
 }

@@ -18,9 +18,8 @@ namespace whirl {
 namespace {
 
 // How long a member polls for the next loop before it sleeps: longer than the caller's
-// serial work between two loops of a run-up (a few us), short enough that an idle team
-// costs nothing and an oversubscribed machine is not kept busy. The caller polls for the
-// members' tasks longer: one film solve takes up to ~100 us.
+// serial work between two loops of a run-up, short enough that an idle team costs nothing
+// and an oversubscribed machine is not kept busy. The caller polls longer, for a film solve.
 constexpr std::chrono::microseconds kMemberSpin{50}, kCallerSpin{200};
 
 void relax() {
@@ -100,10 +99,17 @@ struct TaskTeam::Shared {
 };
 
 TaskTeam::TaskTeam(int threads) : size_(std::max(threads, 1)), shared_(std::make_unique<Shared>()) {
-  for (int m = 1; m < size_; ++m) shared_->members.emplace_back([s = shared_.get()] { s->member_loop(); });
+  try {
+    for (int m = 1; m < size_; ++m) shared_->members.emplace_back([s = shared_.get()] { s->member_loop(); });
+  } catch (...) {
+    stop_members();  // the destructor does not run: join the members already started
+    throw;
+  }
 }
 
-TaskTeam::~TaskTeam() {
+TaskTeam::~TaskTeam() { stop_members(); }
+
+void TaskTeam::stop_members() {
   Shared& s = *shared_;
   s.stop.store(true);
   {

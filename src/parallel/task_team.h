@@ -37,6 +37,7 @@ class TaskTeam {
  private:
   struct Shared;
   void run_erased(int count, void (*call)(void*, int), void* task);
+  void stop_members();  // wakes the members to return and joins them
 
   int size_;
   std::unique_ptr<Shared> shared_;

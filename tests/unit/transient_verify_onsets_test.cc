@@ -236,6 +236,20 @@ TEST(VerifyOnsets, ARunDownIsInconclusive) {
   const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.01));
   EXPECT_EQ(v.status, VerifyStatus::kInconclusive);
   EXPECT_NE(v.message.find("falls from 230.0 to 100.0 Hz"), std::string::npos) << v.message;
+  // Even where its onsets happen to agree.
+  const VerifyResult wide = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.2));
+  EXPECT_TRUE(wide.agree);
+  EXPECT_EQ(wide.status, VerifyStatus::kInconclusive);
+}
+
+// A quiet run past the sweep's last speed (300 Hz): the expected growth is unknown, and the
+// message says so instead of printing it.
+TEST(VerifyOnsets, NoWhirlInARunPastTheSweepNamesTheSweep) {
+  const RunupAnalysis a = quiet_run_to(310.0);
+  const VerifyResult v = compare_onsets(sweep_with_onset(200.0, 95.0), RunupResult{}, &a, tolerance(0.05));
+  EXPECT_EQ(v.status, VerifyStatus::kDisagree);
+  EXPECT_EQ(v.message.find("nan"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("extend [campbell].speeds"), std::string::npos) << v.message;
 }
 
 TEST(VerifyOnsets, RunupStatusComesBeforeTheCampbellSweepsAndKeepsTheComparison) {
