@@ -52,14 +52,8 @@ void expect_reproducible(const std::string& case_name) {
 
 TEST(VerifyReproducibility, CircularLavalGrowthOnsetHoldsOverTheTolerances) { expect_reproducible("laval_circular.toml"); }
 
-// The three-lobe case's threshold onset held within 1 % before (five run-ups, 100 s on the
-// 2-core VM: too long for CI); its rate line's zero (Reynolds films) is 252.680, 252.672 and
-// 252.682 Hz at rtol 1e-6, 3e-7 and 3e-6. Over the balance tolerance 0.01, 0.1 and 0.3 at
-// rtol 1e-6 (Reynolds 48x12 films, measured once, not in CI: 128 s for the three-lobe case's
-// sweep and three run-ups, 22 s for the circular one's): the lag-free onset along the damping
-// map is 253.209 Hz (three lobes) and 204.686 Hz (circular) at all three, to 0.001 %; the rate
-// lines' zeros 252.680-252.681 and 202.702-202.707 Hz; the threshold onsets 302.05 and
-// 240.41 Hz at all three.
+// The Reynolds-film Laval cases take minutes per run-up, too long for CI: their
+// reproducibility was measured once (docs/numerics.md, "The lag-free onset along the damping map").
 
 }  // namespace
 }  // namespace whirl
