@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -103,45 +105,49 @@ double FilmGeometry::eccentricity_ratio(const FilmKinematics& k) const {
   return k.eccentricity.norm() / c_nom_;
 }
 
+// h = c_nom (1 + a cos(n phi - psi)) - ey cos phi - ez sin phi, psi = n (theta_s + phi0).
+// The samples by rotations of exp(i phi) and exp(i (n phi - psi)) (two complex multiplies
+// each instead of three trigonometric calls: the search ran on every solve of a lobed
+// film), then Newton's method on dh/dphi = 0 within the best sample's bracket, where h is
+// convex (>= 32 samples per lobe); bisection on the slope's sign where a step would leave
+// the bracket or h'' <= 0.
 ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) const {
   const double e = k.eccentricity.norm();
   const double phi_e = std::atan2(k.eccentricity.y(), k.eccentricity.x());
   if (is_circular()) return {c_nom_ - e, phi_e};
 
-  // Sample finely enough to resolve every lobe, then refine the best bracket.
+  const double ey = k.eccentricity.x(), ez = k.eccentricity.y();
+  const double n = lobes_, ca = c_nom_ * amplitude_;
+  const double psi = n * (profile_angle(k) + phase_);
   const int samples = 64 + 32 * lobes_;
   const double step = 2.0 * std::numbers::pi / samples;
+  const std::complex<double> turn = std::polar(1.0, step), turn_n = std::polar(1.0, n * step);
+  std::complex<double> z(1.0, 0.0), zn = std::polar(1.0, -psi);
   int best = 0;
-  double best_h = thickness(0.0, k);
-  for (int i = 1; i < samples; ++i) {
-    const double h = thickness(i * step, k);
+  double best_h = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < samples; ++i, z *= turn, zn *= turn_n) {
+    const double h = c_nom_ + ca * zn.real() - ey * z.real() - ez * z.imag();
     if (h < best_h) {
       best_h = h;
       best = i;
     }
   }
-  // Golden-section search on [phi_best - step, phi_best + step], which holds the minimum
-  // because h is smooth and the sampling resolves its curvature (>= 32 points per lobe).
-  const double inv_phi = (std::sqrt(5.0) - 1.0) / 2.0;
-  double a = (best - 1) * step, b = (best + 1) * step;
-  double x1 = b - inv_phi * (b - a), x2 = a + inv_phi * (b - a);
-  double h1 = thickness(x1, k), h2 = thickness(x2, k);
-  for (int it = 0; it < 80 && b - a > 1e-13; ++it) {
-    if (h1 < h2) {
-      b = x2;
-      x2 = x1;
-      h2 = h1;
-      x1 = b - inv_phi * (b - a);
-      h1 = thickness(x1, k);
-    } else {
-      a = x1;
-      x1 = x2;
-      h1 = h2;
-      x2 = a + inv_phi * (b - a);
-      h2 = thickness(x2, k);
-    }
+  // The sampled values carry the rotations' rounding (~samples * 1e-16 c): h exactly.
+  best_h = thickness(best * step, k);
+  double lo = (best - 1) * step, hi = (best + 1) * step, phi = best * step;
+  for (int it = 0; it < 60; ++it) {
+    const double c = std::cos(phi), s = std::sin(phi);
+    const double cn = std::cos(n * phi - psi), sn = std::sin(n * phi - psi);
+    const double slope = -ca * n * sn + ey * s - ez * c;
+    const double curvature = -ca * n * n * cn + ey * c + ez * s;
+    if (slope == 0.0) break;
+    (slope > 0.0 ? hi : lo) = phi;
+    double next = curvature > 0.0 ? phi - slope / curvature : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool done = std::abs(next - phi) <= 1e-15 * (1.0 + std::abs(phi));
+    phi = next;
+    if (done) break;
   }
-  const double phi = 0.5 * (a + b);
   const double h = thickness(phi, k);
   if (h < best_h) return {h, wrap_angle(phi)};
   return {best_h, wrap_angle(best * step)};

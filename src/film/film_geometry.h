@@ -66,7 +66,7 @@ class FilmGeometry {
   double eccentricity_ratio(const FilmKinematics& k) const;  // |e| / c_nom
 
   // Exact for a circular film (c_nom - |e| along e); for a profile, the minimum of h over
-  // a fine sampling refined by golden-section search (relative accuracy ~1e-12).
+  // a fine sampling refined by Newton's method on dh/dphi (to roundoff).
   ThicknessMinimum min_thickness_point(const FilmKinematics& k) const;
   double min_thickness(const FilmKinematics& k) const { return min_thickness_point(k).thickness; }
 

@@ -110,6 +110,7 @@ ReynoldsGrid::ReynoldsGrid(const FilmSpec& spec, const FilmGeometry& geometry)
   tabulate_angles();
   cut_arms(spec);
   classify_nodes();
+  mirrored_ = check_mirror();
 }
 
 void ReynoldsGrid::tabulate_angles() {
@@ -228,6 +229,37 @@ void ReynoldsGrid::classify_nodes() {
   for (const auto& [i, j] : irregular_nodes_) plain[i / n_phi_] = 0;
   repeats_.assign(n_x_, 0);
   for (int k = 1; k < n_x_; ++k) repeats_[k] = plain[k] && plain[k - 1];
+}
+
+// Row k against row n_x - 1 - k, node by node: the same zone nodes and values, the same
+// phi arms, and the north arm of one as the south arm of the other. Within 1e-12 of the
+// values: mirrored zones' cut distances differ in the last bits.
+bool ReynoldsGrid::check_mirror() const {
+  const auto close = [](double a, double b) {
+    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
+  };
+  for (int k = 0; k < (n_x_ + 1) / 2; ++k) {
+    for (int j = 0; j < n_phi_; ++j) {
+      const int i = j + n_phi_ * k, m = j + n_phi_ * (n_x_ - 1 - k);
+      if (dirichlet_[i] != dirichlet_[m] || !close(value_[kEast][i], value_[kEast][m])) {
+        return false;
+      }
+      if (dirichlet_[i]) continue;
+      const bool same =
+          ends_[kEast][i] == ends_[kEast][m] && ends_[kWest][i] == ends_[kWest][m] &&
+          ends_[kNorth][i] == ends_[kSouth][m] && ends_[kSouth][i] == ends_[kNorth][m] &&
+          close(alpha_[kEast][i], alpha_[kEast][m]) && close(alpha_[kWest][i], alpha_[kWest][m]) &&
+          close(alpha_[kNorth][i], alpha_[kSouth][m]) &&
+          close(alpha_[kSouth][i], alpha_[kNorth][m]) &&
+          close(value_[kWest][i], value_[kWest][m]) &&
+          close(value_[kNorth][i], value_[kSouth][m]) &&
+          close(value_[kSouth][i], value_[kNorth][m]) && close(mid_east_[i], mid_east_[m]) &&
+          close(mid_west_[i], mid_west_[m]);
+      if (!same) return false;
+    }
+  }
+  return true;
 }
 
 double ReynoldsGrid::x(int k) const { return -0.5 * length_ + (k + 1) * dx_; }

@@ -161,6 +161,11 @@ class ReynoldsGrid {
   // Unknown -> neighbour unknown (periodic in phi; -1 beyond the axial ends).
   int neighbour(Arm a, int i) const;
 
+  // True when the stencil of every state is mirror-symmetric about the mid-plane x = 0
+  // (supply zones and their pressures mirrored; h never depends on x): the field is then
+  // too (the discrete problem has one solution), and the projected SOR solves half of it.
+  bool mirrored_in_x() const { return mirrored_; }
+
  private:
   // Row i (column j) of the stencil by the general formula (cut arms, arms ending on a
   // Dirichlet point, zone nodes); assemble() uses it for irregular_nodes_ only.
@@ -171,6 +176,7 @@ class ReynoldsGrid {
   void tabulate_angles();
   void cut_arms(const FilmSpec& spec);
   void classify_nodes();
+  bool check_mirror() const;
 
   const FilmGeometry& geometry_;
   int n_phi_, n_x_;
@@ -200,6 +206,7 @@ class ReynoldsGrid {
   std::vector<std::pair<int, int>> irregular_nodes_;
   // ReynoldsStencil::repeats: rows k >= 1 such that neither k nor k - 1 holds such nodes.
   std::vector<char> repeats_;
+  bool mirrored_ = false;
 };
 
 }  // namespace whirl

@@ -18,10 +18,12 @@ namespace whirl {
 ReynoldsPsorSolver::ReynoldsPsorSolver(const ReynoldsGrid& grid, double relaxation)
     : n_phi_(grid.n_phi()),
       n_x_(grid.n_x()),
+      rows_(grid.mirrored_in_x() ? (n_x_ + 1) / 2 : n_x_),
       half_(grid.n_phi() / 2),
       width_(half_ + 2),
-      n_even_((n_x_ + 1) / 2),
-      n_odd_(n_x_ / 2) {
+      n_even_((rows_ + 1) / 2),
+      n_odd_(rows_ / 2) {
+  if (rows_ < n_x_) fold_ = n_x_ % 2 == 0 ? Fold::kOntoItself : Fold::kOntoTheRowBelow;
   const double a_x = 1.0 / (grid.dx() * grid.dx());
   const double a_phi = grid.phi_weight();
   const double rho = (a_phi + a_x * std::cos(std::numbers::pi / (n_x_ + 1))) / (a_phi + a_x);
@@ -38,8 +40,12 @@ ReynoldsPsorSolver::ReynoldsPsorSolver(const ReynoldsGrid& grid, double relaxati
   const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
   origin_ = (kLine - address / sizeof(double) % kLine) % kLine;
   double* inner = storage_.data() + origin_ + 2 * kArrays * stride_;
-  for (int k = 0; k < n_x_; ++k) std::fill_n(inner + node0(k), half_, 1.0);
+  for (int k = 0; k < rows_; ++k) std::fill_n(inner + node0(k), half_, 1.0);
   inv_.resize(n_phi_);
+  if (fold_ == Fold::kOntoTheRowBelow) {
+    fold_a_n_.assign(n_phi_, 0.0);
+    fold_a_s_.resize(n_phi_);
+  }
 }
 
 // AVX-512 and AVX2/FMA clones of the loops over the nodes, chosen at load time (GCC on
@@ -110,26 +116,33 @@ WHIRL_ROW_KERNEL_ATTRIBUTES std::int64_t pack_row(
 // the stencil are the same (ReynoldsGrid::assemble): a row that repeats the previous one
 // (ReynoldsStencil::repeats) copies that row's packed coefficients (same nodes, other
 // colour), and the divisions, a third of the packing, are made only for a row whose a_p
-// differs from the previous row's.
+// differs from the previous row's. On a mirrored grid of odd n_x the middle row's north
+// neighbour is the mirror image of its south one (fold_a_*).
 double ReynoldsPsorSolver::pack(const ReynoldsStencil& s, const Eigen::VectorXd& p,
                                 double p_ref) {
   const bool known = static_cast<int>(s.repeats.size()) == n_x_;
   std::int64_t bits = 0;
-  for (int k = 0; k < n_x_; ++k) {
+  for (int k = 0; k < rows_; ++k) {
     const int i0 = n_phi_ * k, q0 = node0(k);
-    const bool copy = k > 0 && known && s.repeats[k];
-    const bool new_inv =
-        k == 0 || (!copy && std::memcmp(s.a_p.data() + i0, s.a_p.data() + i0 - n_phi_,
-                                        n_phi_ * sizeof(double)) != 0);
+    const double* a_n = s.a_n.data() + i0;
+    const double* a_s = s.a_s.data() + i0;
+    const bool folded = k == rows_ - 1 && fold_ == Fold::kOntoTheRowBelow;
+    const bool copy = k > 0 && known && s.repeats[k] && !folded;
+    const bool new_inv = k == 0 || (!copy && std::memcmp(s.a_p.data() + i0, s.a_p.data() + i0 - n_phi_,
+                                                         n_phi_ * sizeof(double)) != 0);
     auto row = [&](int c) {
       return PackedRow{array(kAe, c) + q0, array(kAw, c) + q0, array(kAn, c) + q0,
                        array(kAs, c) + q0, array(kB, c) + q0,  array(kP, c) + q0};
     };
     auto* kernel = copy ? &pack_row<false> : &pack_row<true>;
-    bits = std::max(bits, kernel(half_, s.a_e.data() + i0, s.a_w.data() + i0,
-                                 s.a_n.data() + i0, s.a_s.data() + i0, s.a_p.data() + i0,
-                                 s.b.data() + i0, p.data() + i0, p_ref, row(k & 1),
-                                 row(1 - (k & 1)), new_inv, inv_.data()));
+    if (folded) {
+      for (int j = 0; j < n_phi_; ++j) fold_a_s_[j] = a_s[j] + a_n[j];
+      a_n = fold_a_n_.data();
+      a_s = fold_a_s_.data();
+    }
+    bits = std::max(bits, kernel(half_, s.a_e.data() + i0, s.a_w.data() + i0, a_n, a_s,
+                                 s.a_p.data() + i0, s.b.data() + i0, p.data() + i0, p_ref,
+                                 row(k & 1), row(1 - (k & 1)), new_inv, inv_.data()));
     if (!copy) continue;
     const int q_prev = node0(k - 1);
     for (int c = 0; c < 2; ++c) {
@@ -142,8 +155,9 @@ double ReynoldsPsorSolver::pack(const ReynoldsStencil& s, const Eigen::VectorXd&
   return std::max(std::bit_cast<double>(bits), kPressureScaleFloor);
 }
 
+// Mirrored grid: row k also into row n_x - 1 - k.
 void ReynoldsPsorSolver::unpack(Eigen::VectorXd& p) const {
-  for (int k = 0; k < n_x_; ++k) {
+  for (int k = 0; k < rows_; ++k) {
     const int q0 = node0(k);
     const double* __restrict even = array(kP, k & 1) + q0;
     const double* __restrict odd = array(kP, 1 - (k & 1)) + q0;
@@ -152,6 +166,7 @@ void ReynoldsPsorSolver::unpack(Eigen::VectorXd& p) const {
       out[2 * m] = even[m];
       out[2 * m + 1] = odd[m];
     }
+    if (rows_ < n_x_) std::copy_n(out, n_phi_, p.data() + n_phi_ * (n_x_ - 1 - k));
   }
 }
 
@@ -204,8 +219,12 @@ namespace {
 // (their coefficients are zero; refresh_ghosts() overwrites what the loop leaves there):
 // east and west neighbours at the other colour's q + s and q + s - 1, north and south at
 // q + north and q + south. With kTrack, returns the largest change at the nodes (maximum of
-// the bit patterns, see scale()).
-template <CavitationKind kKind, bool kTrack>
+// the bit patterns, see scale()). With kFold, the row whose north neighbour is the node
+// itself (Fold::kOntoItself; weight a = an < 1/2): nearly a Newton step of the node's
+// equation p = G(gs(p)) scaled by w, the change times 1 + x + x^2 ~ 1 / (1 - x),
+// x = a G'(gs) (no division; the factor sets the step, not the fixed point). Folding a_n
+// into a_p instead would change the smooth law's fixed point (G acts on the whole gs).
+template <CavitationKind kKind, bool kTrack, bool kFold = false>
 WHIRL_ROW_KERNEL_ATTRIBUTES double relax_block(
     int n, int s, int north, int south, double w, const CavitationLaw law,
     double* __restrict pc, const double* __restrict po, const double* __restrict ae,
@@ -218,15 +237,21 @@ WHIRL_ROW_KERNEL_ATTRIBUTES double relax_block(
   for (int q = 0; q < n; ++q) {
     const double old = pc[q];
     // b first: four fused multiply-adds.
-    const double gs = bb[q] + ae[q] * pe[q] + aw[q] * pe[q - 1] + an[q] * pn[q] + as[q] * ps[q];
-    double next;
+    const double north_value = kFold ? old : pn[q];
+    const double gs = bb[q] + ae[q] * pe[q] + aw[q] * pe[q - 1] + an[q] * north_value + as[q] * ps[q];
+    double next, step = w;
+    if constexpr (kFold) {
+      const double slope = kKind == CavitationKind::kSmooth ? law.smooth_slope(gs) : 1.0;
+      const double x = an[q] * slope;
+      step = w * (1.0 + x * (1.0 + x));
+    }
     if constexpr (kKind == CavitationKind::kGumbel) {
-      next = old + w * (gs - old);
+      next = old + step * (gs - old);
     } else if constexpr (kKind == CavitationKind::kReynolds) {
-      next = old + w * (gs - old);
+      next = old + step * (gs - old);
       next = next > law.p_cav ? next : law.p_cav;
     } else {
-      next = old + w * (law.smooth_value(gs) - old);
+      next = old + step * (law.smooth_value(gs) - old);
     }
     pc[q] = next;
     if constexpr (kTrack) {
@@ -256,19 +281,28 @@ int ReynoldsPsorSolver::iterate(const CavitationLaw& law, double p_ref, double t
   // kCheckEvery - 1 extra sweeps; tracking costs about a fifth of a sweep).
   constexpr int kCheckEvery = 3;
   constexpr double kGrowing = 1e-2;
+  // Fold::kOntoItself: the last solved row, the last row of its block, by the fold kernel.
+  const int fold_block = fold_ == Fold::kOntoItself ? (rows_ - 1) % 2 : -1;
   for (int sweep = 1; sweep <= max_sweeps; ++sweep) {
     const bool track = sweep % kCheckEvery == 0 || sweep == max_sweeps;
     auto* kernel = track ? &relax_block<kKind, true> : &relax_block<kKind, false>;
+    auto* fold_kernel = track ? &relax_block<kKind, true, true> : &relax_block<kKind, false, true>;
     double change = 0.0;
     for (int c = 0; c < 2; ++c) {
       const int o = 1 - c;
       for (int blk = 0; blk < 2; ++blk) {
-        const int q = first[blk];
-        change = std::max(
-            change, kernel(length[blk], (c + blk) & 1, north[blk], south[blk], omega_, law,
-                           array(kP, c) + q, array(kP, o) + q, array(kAe, c) + q,
-                           array(kAw, c) + q, array(kAn, c) + q, array(kAs, c) + q,
-                           array(kB, c) + q, interior() + q));
+        const auto relax = [&](auto* k, int q, int n) {
+          change = std::max(change, k(n, (c + blk) & 1, north[blk], south[blk], omega_, law,
+                                      array(kP, c) + q, array(kP, o) + q, array(kAe, c) + q,
+                                      array(kAw, c) + q, array(kAn, c) + q, array(kAs, c) + q,
+                                      array(kB, c) + q, interior() + q));
+        };
+        if (blk != fold_block) {
+          relax(kernel, first[blk], length[blk]);
+        } else {
+          relax(kernel, first[blk], length[blk] - width_);
+          relax(fold_kernel, first[blk] + length[blk] - width_, width_);
+        }
       }
       refresh_ghosts(c);  // read by the other colour's next half-sweep
     }

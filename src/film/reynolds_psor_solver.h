@@ -1,7 +1,10 @@
 // Red-black projected SOR for the Reynolds stencil (reynolds_grid.h) with the cavitation
 // laws of reynolds_cavitation.h, packed by colour along phi and, within a colour, by the
 // parity of the row, so that a colour's even (odd) rows are one contiguous, branch-free
-// loop; warm-started from the caller's field.
+// loop; warm-started from the caller's field. On a grid mirrored in x
+// (ReynoldsGrid::mirrored_in_x) only the rows k < (n_x + 1) / 2 are solved, the mid-plane
+// folded onto them, and the field is mirrored (docs/numerics.md, "Reynolds film: half
+// the rows on a mirrored grid").
 //
 // Convergence: a full sweep (both colours; every third sweep is checked) that changes no
 // node by more than tolerance * max_i |p_i - p_ref| (p_ref = the ambient pressure) ends
@@ -49,9 +52,11 @@ class ReynoldsPsorSolver {
   }
   const double* interior() const { return array(kArrays, 0); }
 
-  int n_phi_, n_x_, half_;  // half_ = n_phi / 2 nodes per colour and row
+  int n_phi_, n_x_;
+  int rows_;                // rows solved: n_x, or (n_x + 1) / 2 on a mirrored grid
+  int half_;                // n_phi / 2 nodes per colour and row
   int width_;               // half_ + 2 (one periodic ghost each side)
-  int n_even_, n_odd_;      // rows k = 0, 2, ... and k = 1, 3, ...
+  int n_even_, n_odd_;      // solved rows k = 0, 2, ... and k = 1, 3, ...
   int even0_, odd0_;        // first entry (a ghost) of the even rows' and the odd rows' block
   double omega_;
   // Arrays of stride_ entries in one buffer, per colour: coefficients divided by a_p (zero
@@ -65,6 +70,12 @@ class ReynoldsPsorSolver {
   std::vector<double> storage_;
   std::size_t origin_ = 0, stride_ = 0;  // storage_[origin_] is 64-byte aligned
   std::vector<double> inv_;              // pack(): 1 / a_p of one row, natural order
+  // Mirrored grid: how the last solved row meets the mid-plane, n_x even (its north
+  // neighbours are its own nodes: relax_block's kFold) or odd (the middle row's north
+  // neighbours are its south ones: a_n = 0 and a_s + a_n, fold_a_*).
+  enum class Fold { kNone, kOntoItself, kOntoTheRowBelow };
+  Fold fold_ = Fold::kNone;
+  std::vector<double> fold_a_n_, fold_a_s_;
 };
 
 }  // namespace whirl

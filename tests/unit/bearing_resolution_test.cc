@@ -49,8 +49,10 @@ TEST(BearingResolution, ReynoldsFilmResolvesItsForceToItsSolveTolerance) {
   const double tol_force =
       film_tolerance_force(*make_film_model(spec.film), loads.max_pressure[0]);
   EXPECT_GT(tol_force, 0.0);
-  EXPECT_GE(r.force(0), tol_force);
-  EXPECT_GE(r.force(1), tol_force);
+  // resolution() takes the tolerance force at its own warm solve's max|p|, which differs
+  // from this solve's within the solve tolerance (1e-8).
+  EXPECT_GE(r.force(0), tol_force * (1.0 - 1e-7));
+  EXPECT_GE(r.force(1), tol_force * (1.0 - 1e-7));
   // The film resolves its force to ~1e-8 (solve tolerance 1e-8 of max|p| times the area).
   EXPECT_LT(r.force.head<2>().maxCoeff(), 1e-6 * loads.force.head<2>().norm());
 }

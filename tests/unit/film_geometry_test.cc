@@ -92,19 +92,31 @@ TEST(FilmGeometry, DerivativesMatchCentralDifferences) {
   }
 }
 
+// 1, 3 and 6 lobes on the bore and on the journal, eccentricities small (the lobes'
+// minima) to large (one minimum), in several directions.
 TEST(FilmGeometry, LobedMinimumMatchesDenseSampling) {
-  const FilmGeometry g(lobed_spec(ProfileSurface::kBore));
-  FilmKinematics k = moving_state();
-  for (double scale : {0.2, 0.7, 1.0}) {
-    k.eccentricity = scale * Eigen::Vector2d(12e-6, -21e-6);
-    double best = 1.0;
-    const int n = 200000;
-    for (int i = 0; i < n; ++i) best = std::min(best, g.thickness(2 * kPi * i / n, k));
-    const ThicknessMinimum m = g.min_thickness_point(k);
-    // Dense sampling is within (2 pi / n)^2 |h''| / 8 ~ 1e-9 c of the true minimum.
-    EXPECT_LE(m.thickness, best + 1e-15);
-    EXPECT_NEAR(m.thickness, best, 1e-9 * kC);
-    EXPECT_NEAR(g.thickness(m.phi, k), m.thickness, 1e-18);
+  for (const int lobes : {1, 3, 6}) {
+    for (const ProfileSurface surface : {ProfileSurface::kBore, ProfileSurface::kJournal}) {
+      FilmSpec spec = lobed_spec(surface);
+      spec.profile->lobes = lobes;
+      const FilmGeometry g(spec);
+      FilmKinematics k = moving_state();
+      for (const double scale : {0.05, 0.2, 0.7, 1.0}) {
+        for (const double angle : {-2.0, 0.3, 1.9}) {
+          k.eccentricity = scale * 24e-6 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+          double best = 1.0;
+          const int n = 200000;
+          for (int i = 0; i < n; ++i) best = std::min(best, g.thickness(2 * kPi * i / n, k));
+          const ThicknessMinimum m = g.min_thickness_point(k);
+          // Dense sampling is within (2 pi / n)^2 |h''| / 8 ~ 1e-9 c of the true minimum.
+          const std::string where = std::to_string(lobes) + " lobes, scale " + std::to_string(scale) +
+                                    ", angle " + std::to_string(angle);
+          EXPECT_LE(m.thickness, best + 1e-15) << where;
+          EXPECT_NEAR(m.thickness, best, 1e-9 * kC) << where;
+          EXPECT_NEAR(g.thickness(m.phi, k), m.thickness, 1e-18) << where;
+        }
+      }
+    }
   }
 }
 
