@@ -105,16 +105,13 @@ double FilmGeometry::eccentricity_ratio(const FilmKinematics& k) const {
   return k.eccentricity.norm() / c_nom_;
 }
 
-// h = c_nom (1 + a cos(n phi - psi)) - ey cos phi - ez sin phi, psi = n (theta_s + phi0).
-// The samples by rotations of exp(i phi) and exp(i (n phi - psi)) (two complex multiplies
-// each instead of three trigonometric calls: the search ran on every solve of a lobed
-// film), then Newton's method on dh/dphi = 0 within the best sample's bracket, where h is
-// convex (>= 32 samples per lobe); bisection on the slope's sign where a step would leave
-// the bracket or h'' <= 0.
+// h = c_nom (1 + a cos(n phi - psi)) - ey cos phi - ez sin phi, psi = n (theta_s + phi0),
+// sampled by rotations of exp(i phi) and exp(i (n phi - psi)), then Newton on dh/dphi = 0 in
+// the best sample's bracket (docs/numerics.md, "Thinnest point of a lobed film").
 ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) const {
-  const double e = k.eccentricity.norm();
-  const double phi_e = std::atan2(k.eccentricity.y(), k.eccentricity.x());
-  if (is_circular()) return {c_nom_ - e, phi_e};
+  if (is_circular()) {
+    return {c_nom_ - k.eccentricity.norm(), std::atan2(k.eccentricity.y(), k.eccentricity.x())};
+  }
 
   const double ey = k.eccentricity.x(), ez = k.eccentricity.y();
   const double n = lobes_, ca = c_nom_ * amplitude_;
@@ -132,8 +129,7 @@ ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) cons
       best = i;
     }
   }
-  // The sampled values carry the rotations' rounding (~samples * 1e-16 c): h exactly.
-  best_h = thickness(best * step, k);
+  best_h = thickness(best * step, k);  // without the rotations' rounding
   double lo = (best - 1) * step, hi = (best + 1) * step, phi = best * step;
   for (int it = 0; it < 60; ++it) {
     const double c = std::cos(phi), s = std::sin(phi);

@@ -29,9 +29,18 @@ namespace whirl {
 inline constexpr double kPressureScaleFloor = 1.0;  // Pa
 
 struct CavitationLaw {
-  CavitationKind kind = CavitationKind::kGumbel;
-  double p_cav = 0.0;  // Pa, absolute
-  double delta = 0.0;  // Pa, smooth cut-off depth (kSmooth only; the ramp is 2 delta wide)
+  CavitationLaw(CavitationKind kind, double p_cav, double delta)
+      : kind(kind), p_cav(p_cav), delta(delta),
+        ramp_scale(delta > 0.0 ? 0.5 / delta : 0.0),
+        c2(ramp_scale * ramp_scale),
+        c3(c2 * 0.5 * ramp_scale) {}
+
+  CavitationKind kind;
+  double p_cav;  // Pa, absolute
+  double delta;  // Pa, smooth cut-off depth (kSmooth only; the ramp is 2 delta wide)
+  // 1/(2 delta), 1/(4 delta^2) and 1/(16 delta^3) for smooth_ramp() and smooth_value(), made
+  // once: each of a sweep's row loops would otherwise start with dependent divisions.
+  double ramp_scale, c2, c3;
 
   // Smooth law: G(p*), branch-free (selects only) so that the SOR row loop vectorizes. With
   // m = max(p*, p_c) = p* + y+ and u = 2 delta t = min(y+, 2 delta), seven vector operations
@@ -43,7 +52,6 @@ struct CavitationLaw {
     const double yp = m - p_free;                      // y+, exactly
     const double w = 2.0 * delta;
     const double u = yp < w ? yp : w;
-    const double c2 = 0.25 / (delta * delta), c3 = c2 / (4.0 * delta);
     return m + u * (u * u * (c2 - c3 * u) - 1.0);
   }
   // dG/dp* of the smooth law.
@@ -57,7 +65,7 @@ struct CavitationLaw {
     const double y = p_cav - p_free;
     const double yp = y > 0.0 ? y : 0.0;
     const double w = 2.0 * delta;
-    return (yp < w ? yp : w) * (0.5 / delta);
+    return (yp < w ? yp : w) * ramp_scale;
   }
 };
 

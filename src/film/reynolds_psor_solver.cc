@@ -128,8 +128,9 @@ double ReynoldsPsorSolver::pack(const ReynoldsStencil& s, const Eigen::VectorXd&
     const double* a_s = s.a_s.data() + i0;
     const bool folded = k == rows_ - 1 && fold_ == Fold::kOntoTheRowBelow;
     const bool copy = k > 0 && known && s.repeats[k] && !folded;
-    const bool new_inv = k == 0 || (!copy && std::memcmp(s.a_p.data() + i0, s.a_p.data() + i0 - n_phi_,
-                                                         n_phi_ * sizeof(double)) != 0);
+    const double* a_p = s.a_p.data() + i0;
+    const bool new_inv =
+        k == 0 || (!copy && std::memcmp(a_p, a_p - n_phi_, n_phi_ * sizeof(double)) != 0);
     auto row = [&](int c) {
       return PackedRow{array(kAe, c) + q0, array(kAw, c) + q0, array(kAn, c) + q0,
                        array(kAs, c) + q0, array(kB, c) + q0,  array(kP, c) + q0};
@@ -140,9 +141,9 @@ double ReynoldsPsorSolver::pack(const ReynoldsStencil& s, const Eigen::VectorXd&
       a_n = fold_a_n_.data();
       a_s = fold_a_s_.data();
     }
-    bits = std::max(bits, kernel(half_, s.a_e.data() + i0, s.a_w.data() + i0, a_n, a_s,
-                                 s.a_p.data() + i0, s.b.data() + i0, p.data() + i0, p_ref,
-                                 row(k & 1), row(1 - (k & 1)), new_inv, inv_.data()));
+    bits = std::max(bits, kernel(half_, s.a_e.data() + i0, s.a_w.data() + i0, a_n, a_s, a_p,
+                                 s.b.data() + i0, p.data() + i0, p_ref, row(k & 1),
+                                 row(1 - (k & 1)), new_inv, inv_.data()));
     if (!copy) continue;
     const int q_prev = node0(k - 1);
     for (int c = 0; c < 2; ++c) {
@@ -166,7 +167,8 @@ void ReynoldsPsorSolver::unpack(Eigen::VectorXd& p) const {
       out[2 * m] = even[m];
       out[2 * m + 1] = odd[m];
     }
-    if (rows_ < n_x_) std::copy_n(out, n_phi_, p.data() + n_phi_ * (n_x_ - 1 - k));
+    const int mirror = n_x_ - 1 - k;
+    if (rows_ < n_x_ && mirror != k) std::copy_n(out, n_phi_, p.data() + n_phi_ * mirror);
   }
 }
 
@@ -219,11 +221,9 @@ namespace {
 // (their coefficients are zero; refresh_ghosts() overwrites what the loop leaves there):
 // east and west neighbours at the other colour's q + s and q + s - 1, north and south at
 // q + north and q + south. With kTrack, returns the largest change at the nodes (maximum of
-// the bit patterns, see scale()). With kFold, the row whose north neighbour is the node
-// itself (Fold::kOntoItself; weight a = an < 1/2): nearly a Newton step of the node's
-// equation p = G(gs(p)) scaled by w, the change times 1 + x + x^2 ~ 1 / (1 - x),
-// x = a G'(gs) (no division; the factor sets the step, not the fixed point). Folding a_n
-// into a_p instead would change the smooth law's fixed point (G acts on the whole gs).
+// the bit patterns, see scale()). kFold: the row whose north neighbour is the node itself,
+// its own value in gs and the step times 1 + x + x^2 ~ 1 / (1 - x), x = a_n G'(gs)
+// (docs/numerics.md, "Reynolds film: half the rows on a mirrored grid").
 template <CavitationKind kKind, bool kTrack, bool kFold = false>
 WHIRL_ROW_KERNEL_ATTRIBUTES double relax_block(
     int n, int s, int north, int south, double w, const CavitationLaw law,
@@ -238,7 +238,8 @@ WHIRL_ROW_KERNEL_ATTRIBUTES double relax_block(
     const double old = pc[q];
     // b first: four fused multiply-adds.
     const double north_value = kFold ? old : pn[q];
-    const double gs = bb[q] + ae[q] * pe[q] + aw[q] * pe[q - 1] + an[q] * north_value + as[q] * ps[q];
+    const double gs =
+        bb[q] + ae[q] * pe[q] + aw[q] * pe[q - 1] + an[q] * north_value + as[q] * ps[q];
     double next, step = w;
     if constexpr (kFold) {
       const double slope = kKind == CavitationKind::kSmooth ? law.smooth_slope(gs) : 1.0;

@@ -50,7 +50,7 @@ TEST(BearingResolution, ReynoldsFilmResolvesItsForceToItsSolveTolerance) {
       film_tolerance_force(*make_film_model(spec.film), loads.max_pressure[0]);
   EXPECT_GT(tol_force, 0.0);
   // resolution() takes the tolerance force at its own warm solve's max|p|, which differs
-  // from this solve's within the solve tolerance (1e-8).
+  // from this solve's by a few solve tolerances (SOR stops at a change of 1e-8).
   EXPECT_GE(r.force(0), tol_force * (1.0 - 1e-7));
   EXPECT_GE(r.force(1), tol_force * (1.0 - 1e-7));
   // The film resolves its force to ~1e-8 (solve tolerance 1e-8 of max|p| times the area).
