@@ -11,15 +11,17 @@
 namespace whirl {
 namespace {
 
+const char* refined_on(const Crossing& c) { return c.on_abscissa ? "spectral_abscissa" : "mode"; }
+
 CrossingPoint crossing_point(const Crossing& c) {
-  return {c.speed_hz, c.frequency_hz, c.mode_id, to_string(c.to), to_string(c.label), c.refined, c.appeared};
+  return {c.speed_hz, c.frequency_hz, c.mode_id, to_string(c.to), to_string(c.label),
+          c.refined, c.appeared, refined_on(c)};
 }
 
 nlohmann::json crossing_json(const Crossing& c) {
   return {{"speed_hz", c.speed_hz}, {"frequency_hz", c.frequency_hz}, {"mode_id", c.mode_id},
           {"to", to_string(c.to)}, {"refined", c.refined}, {"appeared", c.appeared},
-          {"refined_on", c.on_abscissa ? "spectral_abscissa" : "mode"},
-          {"label", to_string(c.label)}};
+          {"refined_on", refined_on(c)}, {"label", to_string(c.label)}};
 }
 
 ModeCurve mode_curve(const TrackedMode& m) {
@@ -86,6 +88,7 @@ CampbellDiagram campbell_of_model(const Model& model, const CampbellRequest& req
   for (const Crossing& c : r.crossings) data->crossings.push_back(crossing_point(c));
   for (const SpeedStatus& s : r.status)
     if (!s.ok) data->failures.push_back(s.message);
+  data->near_contact = campbell_near_contact(r);
   return CampbellDiagram(std::move(data));
 }
 
@@ -104,6 +107,7 @@ const std::optional<CrossingPoint>& CampbellDiagram::onset() const { return data
 bool CampbellDiagram::onset_below_range() const { return data_->result.onset_below_range; }
 const std::vector<CrossingPoint>& CampbellDiagram::crossings() const { return data_->crossings; }
 const std::vector<std::string>& CampbellDiagram::failures() const { return data_->failures; }
+const std::vector<std::string>& CampbellDiagram::near_contact() const { return data_->near_contact; }
 bool CampbellDiagram::ok() const { return data_->result.ok(); }
 
 std::string CampbellDiagram::to_json(int indent) const {

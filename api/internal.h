@@ -45,7 +45,7 @@ struct CampbellDiagram::Data {
   std::vector<ModeCurve> modes;
   std::optional<CrossingPoint> onset;
   std::vector<CrossingPoint> crossings;
-  std::vector<std::string> failures;
+  std::vector<std::string> failures, near_contact;
 };
 
 struct RunupRecord::Data {

@@ -38,7 +38,9 @@ void bind_case_and_campbell(py::module_& m) {
       .def_readonly("mode_id", &CrossingPoint::mode_id, "The crossing mode's id.")
       .def_readonly("label", &CrossingPoint::label, "The crossing mode's label.")
       .def_readonly("to", &CrossingPoint::to, "'unstable' or 'stable'.")
-      .def_readonly("refined", &CrossingPoint::refined, "False: the bisection stopped early.");
+      .def_readonly("refined", &CrossingPoint::refined, "False: the bisection stopped early.")
+      .def_readonly("refined_on", &CrossingPoint::refined_on,
+                    "'mode' (the tracked mode's damping) or 'spectral_abscissa' (the largest Re).");
   py::class_<CampbellDiagram>(m, "Campbell", "A Campbell diagram and damping map (whirl.campbell).")
       .def_property_readonly("speeds_hz", [](const CampbellDiagram& d) { return array(d.speeds_hz()); },
                              "The running speeds, Hz (float64).")
@@ -48,6 +50,8 @@ void bind_case_and_campbell(py::module_& m) {
                              "Unstable already at the first speed.")
       .def_property_readonly("crossings", &CampbellDiagram::crossings, "Every crossing, by speed.")
       .def_property_readonly("failures", &CampbellDiagram::failures, "A message per failed speed.")
+      .def_property_readonly("near_contact", &CampbellDiagram::near_contact,
+                             "'speed S Hz: <film>' per film at the contact limit (a warning).")
       .def_property_readonly("ok", &CampbellDiagram::ok, "Every speed solved, every crossing refined.")
       .def("to_json", &CampbellDiagram::to_json, py::arg("indent") = 2, "The JSON of `whirl campbell --json`.");
 }
@@ -85,6 +89,8 @@ void bind_bearing_and_modes(py::module_& m) {
       .def_readonly("stable", &ModesAtSpeed::stable, "No mode with Re > 0.")
       .def_readonly("ok", &ModesAtSpeed::ok, "The eigen-solution converged.")
       .def_readonly("message", &ModesAtSpeed::message, "Why not ('' ok).")
+      .def_readonly("near_contact", &ModesAtSpeed::near_contact,
+                    "A line per film at the contact limit (the verdict is outside the film's validity).")
       .def("to_json", &ModesAtSpeed::to_json, py::arg("indent") = 2, "The JSON of `whirl modes --json`.");
 }
 

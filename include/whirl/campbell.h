@@ -34,6 +34,9 @@ struct CrossingPoint {
   int mode_id = -1;
   std::string to, label;
   bool refined = true, appeared = false;
+  // "mode": bisected on the tracked mode's damping; "spectral_abscissa": on the largest
+  // Re lambda, where no mode pairs across the bracket (frequency and label from its top).
+  std::string refined_on = "mode";
 };
 
 class CampbellDiagram {
@@ -48,6 +51,8 @@ class CampbellDiagram {
   bool onset_below_range() const;
   const std::vector<CrossingPoint>& crossings() const;
   const std::vector<std::string>& failures() const;  // per failed speed, naming it
+  // "speed S Hz: <film>" per film at the contact limit (as ModesAtSpeed::near_contact).
+  const std::vector<std::string>& near_contact() const;
   bool ok() const;  // every speed solved, every crossing refined
   // The CLI's `whirl campbell --json` document.
   std::string to_json(int indent = 2) const;

@@ -44,6 +44,8 @@ def test_campbell_equals_cli(whirl, name, speeds):
         assert result.onset.speed_hz == cli["onset"]["speed_hz"]
         assert result.onset.frequency_hz == cli["onset"]["frequency_hz"]
         assert result.onset.label == cli["onset"]["label"]
+        assert result.onset.refined_on == cli["onset"]["refined_on"]
+    assert result.near_contact == cli["near_contact"]
 
 
 def test_campbell_threads_and_case_speeds(whirl):
@@ -66,6 +68,18 @@ def test_bearing_equals_cli(whirl):
         assert point.eccentricity_ratio == expected["eccentricity_ratio"]
         np.testing.assert_array_equal(point.stiffness, expected["stiffness"])
         np.testing.assert_array_equal(point.damping, expected["damping"])
+
+
+def test_contact_limit_and_coarse_refinement(whirl):
+    # 3000 kg on the rigid rotor's journal at 1 Hz runs at eps 0.998 (tests/cli, ContactLimitIsFlagged).
+    heavy = whirl.load_case(case_path("rigid_rotor_short_bearing.toml"), overrides={"rotor.nodes.0.mass": 3000})
+    assert len(whirl.modes(heavy, 1.0).near_contact) == 1
+    flagged = whirl.campbell(heavy, speeds_hz=[1, 2])
+    assert len(flagged.near_contact) == 2 and flagged.near_contact[0].startswith("speed 1 Hz: ")
+    # A 6-speed grid over 50-600 Hz pairs no mode across the Laval onset's bracket.
+    coarse = whirl.campbell(whirl.load_case(case_path("laval_circular.toml")), speeds_hz=[50, 160, 270, 380, 490, 600])
+    assert coarse.onset.refined_on == "spectral_abscissa"
+    assert coarse.onset.speed_hz == pytest.approx(207.18, rel=1e-4)
 
 
 def test_modes_equals_cli(whirl):
