@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "film/film_accuracy.h"
+#include "film/film_geometry.h"
 #include "stability/load_continuation.h"
 
 namespace whirl {
@@ -250,8 +251,8 @@ bool BearingAnalysisResult::all_converged() const {
 
 FilmCoefficients film_coefficients(const FilmModel& film, FilmWorkspace& ws,
                                    const FilmKinematics& k, double step_fraction) {
-  const double c = film.spec().clearance;
-  const double gap = c - k.eccentricity.norm();
+  // The thinnest film: c - |e| when circular; a lobed film stays open at |e| >= c.
+  const double gap = FilmGeometry(film.spec()).min_thickness(k);
   const double de = step_fraction * gap;
   const double omega = 0.5 * std::abs(k.omega_inner + k.omega_outer);
   const double dv = de * std::max(omega, 1.0);

@@ -28,8 +28,8 @@ struct BearingAnalysisOptions {
   // An equilibrium whose thinnest film is <= (1 - this) c_nom is a failure (for a circular
   // film: eps >= this); lobed films may run at |e| > c_nom where their clearance is larger.
   double max_eccentricity_ratio = kContactEccentricityRatio;
-  // Central-difference step as a fraction of the local gap c - |e| (positions) and of
-  // (c - |e|) omega (velocities); see film_coefficients().
+  // Central-difference step as a fraction of the thinnest film h_min (c - |e| when
+  // circular; positions) and of h_min omega (velocities); see film_coefficients().
   double step_fraction = 1e-3;
   bool coefficients = true;  // also compute K and C
 };
@@ -80,8 +80,8 @@ struct FilmCoefficients {
 };
 
 // Central differences of the film force on the inner surface about the state k. Steps:
-// de = step_fraction (c - |e|), de' = de max(|omega_i + omega_a|, 1 rad/s) / 2. Scaling with
-// the local gap keeps the truncation error ~ step_fraction^2 / 6 relative at every
+// de = step_fraction h_min (c - |e| for a circular film), de' = de max(|omega_i + omega_a|,
+// 1 rad/s) / 2. Scaling with the local gap keeps the truncation error ~ step_fraction^2 / 6 relative at every
 // eccentricity (the force varies on the scale of the gap), while the quadrature noise of the
 // film (~1e-12 relative) divided by step_fraction stays ~1e-9.
 FilmCoefficients film_coefficients(const FilmModel& film, FilmWorkspace& ws,

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace whirl {
 
@@ -106,31 +107,46 @@ double FilmGeometry::eccentricity_ratio(const FilmKinematics& k) const {
 }
 
 // h = c_nom (1 + a cos(n phi - psi)) - ey cos phi - ez sin phi, psi = n (theta_s + phi0),
-// sampled by rotations of exp(i phi) and exp(i (n phi - psi)), then Newton on dh/dphi = 0 in
-// the best sample's bracket (docs/numerics.md, "Thinnest point of a lobed film").
+// sampled by rotations of exp(i phi) and exp(i (n phi - psi)); every sampled local minimum
+// within the sampling's error of the lowest is refined by Newton on dh/dphi = 0 in its
+// bracket (docs/numerics.md, "Thinnest point of a lobed film").
 ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) const {
   if (is_circular()) {
     return {c_nom_ - k.eccentricity.norm(), std::atan2(k.eccentricity.y(), k.eccentricity.x())};
   }
-
   const double ey = k.eccentricity.x(), ez = k.eccentricity.y();
   const double n = lobes_, ca = c_nom_ * amplitude_;
   const double psi = n * (profile_angle(k) + phase_);
   const int samples = 64 + 32 * lobes_;
   const double step = 2.0 * std::numbers::pi / samples;
+  thread_local std::vector<double> h;  // no allocation per call after the first
+  h.resize(samples);
   const std::complex<double> turn = std::polar(1.0, step), turn_n = std::polar(1.0, n * step);
   std::complex<double> z(1.0, 0.0), zn = std::polar(1.0, -psi);
-  int best = 0;
-  double best_h = std::numeric_limits<double>::infinity();
   for (int i = 0; i < samples; ++i, z *= turn, zn *= turn_n) {
-    const double h = c_nom_ + ca * zn.real() - ey * z.real() - ez * z.imag();
-    if (h < best_h) {
-      best_h = h;
-      best = i;
-    }
+    h[i] = c_nom_ + ca * zn.real() - ey * z.real() - ez * z.imag();
   }
-  best_h = thickness(best * step, k);  // without the rotations' rounding
-  double lo = (best - 1) * step, hi = (best + 1) * step, phi = best * step;
+  const double lowest = *std::min_element(h.begin(), h.end());
+  // A minimum between samples lies at most step^2 max|h''| / 8 below them (twice that here).
+  const double margin = 0.25 * step * step * (ca * n * n + k.eccentricity.norm());
+  ThicknessMinimum best{std::numeric_limits<double>::infinity(), 0.0};
+  for (int i = 0; i < samples; ++i) {
+    const double before = h[(i + samples - 1) % samples], after = h[(i + 1) % samples];
+    if (h[i] > lowest + margin || h[i] > before || h[i] > after) continue;
+    const ThicknessMinimum m = refine_minimum(i * step, step, psi, k);
+    if (m.thickness < best.thickness) best = m;
+  }
+  return {best.thickness, wrap_angle(best.phi)};
+}
+
+// Newton on dh/dphi = 0 from the sample at phi in [phi - step, phi + step], bisecting on the
+// slope's sign where a step would leave the bracket or h'' <= 0; the sample if that is lower.
+ThicknessMinimum FilmGeometry::refine_minimum(double phi, double step, double psi,
+                                              const FilmKinematics& k) const {
+  const double ey = k.eccentricity.x(), ez = k.eccentricity.y();
+  const double n = lobes_, ca = c_nom_ * amplitude_;
+  const double sample = phi, sample_h = thickness(phi, k);
+  double lo = phi - step, hi = phi + step;
   for (int it = 0; it < 60; ++it) {
     const double c = std::cos(phi), s = std::sin(phi);
     const double cn = std::cos(n * phi - psi), sn = std::sin(n * phi - psi);
@@ -145,8 +161,7 @@ ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) cons
     if (done) break;
   }
   const double h = thickness(phi, k);
-  if (h < best_h) return {h, wrap_angle(phi)};
-  return {best_h, wrap_angle(best * step)};
+  return h < sample_h ? ThicknessMinimum{h, phi} : ThicknessMinimum{sample_h, sample};
 }
 
 ThicknessMinimum FilmGeometry::check_open(const FilmKinematics& k) const {

@@ -75,6 +75,10 @@ class FilmGeometry {
   ThicknessMinimum check_open(const FilmKinematics& k) const;
 
  private:
+  // min_thickness_point()'s refinement of the sample at phi (spacing step; psi: the lobes'
+  // phase n (theta_s + phi0)).
+  ThicknessMinimum refine_minimum(double phi, double step, double psi, const FilmKinematics& k) const;
+
   double radius_, length_, c_nom_;
   int lobes_ = 0;
   double amplitude_ = 0.0;

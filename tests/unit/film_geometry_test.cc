@@ -120,6 +120,35 @@ TEST(FilmGeometry, LobedMinimumMatchesDenseSampling) {
   }
 }
 
+// Nearly concentric journals with shallow lobes: the lobes' minima differ by less than the
+// sampling's error, and the lowest sample sat in another lobe than the minimum (states found
+// by a scan, where refining the lowest sample alone missed by 1.4e-5 ... 4.1e-5 c).
+TEST(FilmGeometry, NearlyEqualLobesGiveTheLowestMinimum) {
+  struct State {
+    int lobes;
+    double amplitude, angle_inner, eps, direction;
+  };
+  for (const State& st :
+       {State{6, 0.19310711075494977, 2.2410537555393195, 0.033774758899987975, 4.7348966384708957},
+        State{6, 0.16738915470062032, 1.6251951281279942, 0.032963799771165488, 6.2152335871443487},
+        State{7, 0.17714229375239599, 3.4509126088325166, 0.00035950634656957653,
+              2.9049048698936515},
+        State{2, 0.11817274185458408, 2.6643646595193524, 0.00060314408269393309,
+              3.0526727401280827}}) {
+    FilmSpec spec = lobed_spec(ProfileSurface::kJournal);
+    spec.profile->lobes = st.lobes;
+    spec.profile->amplitude = st.amplitude;
+    const FilmGeometry g(spec);
+    FilmKinematics k;
+    k.angle_inner = st.angle_inner;
+    k.eccentricity = st.eps * kC * Eigen::Vector2d(std::cos(st.direction), std::sin(st.direction));
+    double best = 1.0;
+    const int n = 200000;
+    for (int j = 0; j < n; ++j) best = std::min(best, g.thickness(2 * kPi * j / n, k));
+    EXPECT_NEAR(g.min_thickness_point(k).thickness, best, 1e-9 * kC) << st.lobes << " lobes";
+  }
+}
+
 TEST(FilmGeometry, ClosedFilmThrowsWithLocation) {
   const FilmGeometry g(circular_spec());
   FilmKinematics k;

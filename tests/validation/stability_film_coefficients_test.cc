@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <memory>
 #include <numbers>
 #include <utility>
 
@@ -150,6 +152,29 @@ TEST(AssembledFloatingRingCoefficients, EqualEachFilmsCoefficientsAtTheRingEquil
       EXPECT_LT(relative_difference(block(s.damping, r, r), ci.damping + co.damping), tol);
     }
   }
+}
+
+// A lobed film stays open at |e| = c_nom (here its thinnest film is ~0.2 c_nom): the step
+// follows the thinnest film, not c_nom - |e|, so the coefficients are finite there and
+// continuous across it (the step had gone to 0 and kzz changed sign, an independent check's
+// `whirl bearing` on laval_3lobe.toml near eps 1). Closed-form short film: truncation only.
+TEST(LobedFilmCoefficients, ContinuousAcrossTheNominalClearance) {
+  FilmSpec spec = laval_film(FilmModelKind::kShort);
+  spec.profile = ProfileSpec{3, 0.25, 0.3, ProfileSurface::kBore};
+  const std::unique_ptr<FilmModel> film = make_film_model(spec);
+  const std::unique_ptr<FilmWorkspace> ws = film->make_workspace();
+  const auto at = [&](double eps) {
+    FilmKinematics k;
+    k.eccentricity = eps * spec.clearance * Eigen::Vector2d(std::cos(0.3), std::sin(0.3));
+    k.omega_inner = 600.0;
+    return film_coefficients(*film, *ws, k, 1e-3);
+  };
+  const FilmCoefficients below = at(1.0 - 1e-6), on = at(1.0), above = at(1.0 + 1e-6);
+  ASSERT_TRUE(on.stiffness.allFinite() && on.damping.allFinite());
+  EXPECT_LT(relative_difference(below.stiffness, on.stiffness), 1e-4);
+  EXPECT_LT(relative_difference(above.stiffness, on.stiffness), 1e-4);
+  EXPECT_LT(relative_difference(below.damping, on.damping), 1e-4);
+  EXPECT_LT(relative_difference(above.damping, on.damping), 1e-4);
 }
 
 }  // namespace
