@@ -129,7 +129,7 @@ NewtonOutcome newton(const Problem& p, Eigen::Vector2d x, const BearingAnalysisO
     FilmCoefficients fc;
     try {
       fc = film_coefficients(p.film, *p.ws, static_state(p, x), o.step_fraction);
-    } catch (const FilmClosedError& e) {  // a lobed film's gap is below c - |e| somewhere
+    } catch (const FilmClosedError& e) {  // defensive: the steps are < 0.1 of the thinnest film
       out.reason = fmt::format("a difference step of the film's stiffness closes it ({})", e.what());
       return out;
     }

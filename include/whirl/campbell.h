@@ -34,8 +34,9 @@ struct CrossingPoint {
   int mode_id = -1;
   std::string to, label;
   bool refined = true, appeared = false;
-  // "mode": bisected on the tracked mode's damping; "spectral_abscissa": on the largest
-  // Re lambda, where no mode pairs across the bracket (frequency and label from its top).
+  // "mode": bisected on the tracked mode's damping; "spectral_abscissa": on the verdict of
+  // all modes, where no mode pairs across the bracket (frequency and label: the most
+  // growing mode at the bracket's unstable end).
   std::string refined_on = "mode";
 };
 

@@ -107,9 +107,10 @@ double FilmGeometry::eccentricity_ratio(const FilmKinematics& k) const {
 }
 
 // h = c_nom (1 + a cos(n phi - psi)) - ey cos phi - ez sin phi, psi = n (theta_s + phi0),
-// sampled by rotations of exp(i phi) and exp(i (n phi - psi)); every sampled local minimum
-// within the sampling's error of the lowest is refined by Newton on dh/dphi = 0 in its
-// bracket (docs/numerics.md, "Thinnest point of a lobed film").
+// sampled by rotations of exp(i phi) and exp(i (n phi - psi)); the lowest sample and every
+// sampled local minimum that could lie below the best so far (within twice the sampling's
+// error) are refined by Newton on dh/dphi = 0 (docs/numerics.md, "Thinnest point of a lobed
+// film").
 ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) const {
   if (is_circular()) {
     return {c_nom_ - k.eccentricity.norm(), std::atan2(k.eccentricity.y(), k.eccentricity.x())};
@@ -117,22 +118,26 @@ ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) cons
   const double ey = k.eccentricity.x(), ez = k.eccentricity.y();
   const double n = lobes_, ca = c_nom_ * amplitude_;
   const double psi = n * (profile_angle(k) + phase_);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(ey) || !std::isfinite(ez) || !std::isfinite(psi)) return {nan, nan};  // closed
   const int samples = 64 + 32 * lobes_;
   const double step = 2.0 * std::numbers::pi / samples;
   thread_local std::vector<double> h;  // no allocation per call after the first
   h.resize(samples);
   const std::complex<double> turn = std::polar(1.0, step), turn_n = std::polar(1.0, n * step);
   std::complex<double> z(1.0, 0.0), zn = std::polar(1.0, -psi);
+  int lowest = 0;
   for (int i = 0; i < samples; ++i, z *= turn, zn *= turn_n) {
     h[i] = c_nom_ + ca * zn.real() - ey * z.real() - ez * z.imag();
+    if (h[i] < h[lowest]) lowest = i;
   }
-  const double lowest = *std::min_element(h.begin(), h.end());
-  // A minimum between samples lies at most step^2 max|h''| / 8 below them (twice that here).
-  const double margin = 0.25 * step * step * (ca * n * n + k.eccentricity.norm());
-  ThicknessMinimum best{std::numeric_limits<double>::infinity(), 0.0};
+  // A minimum between samples lies at most step^2 max|h''| / 8 below them.
+  const double error = 0.125 * step * step * (ca * n * n + k.eccentricity.norm());
+  ThicknessMinimum best = refine_minimum(lowest * step, step, psi, k);
   for (int i = 0; i < samples; ++i) {
-    const double before = h[(i + samples - 1) % samples], after = h[(i + 1) % samples];
-    if (h[i] > lowest + margin || h[i] > before || h[i] > after) continue;
+    const double before = h[i == 0 ? samples - 1 : i - 1], after = h[i == samples - 1 ? 0 : i + 1];
+    const bool candidate = h[i] <= before && h[i] <= after && h[i] - 2.0 * error < best.thickness;
+    if (i == lowest || !candidate) continue;
     const ThicknessMinimum m = refine_minimum(i * step, step, psi, k);
     if (m.thickness < best.thickness) best = m;
   }

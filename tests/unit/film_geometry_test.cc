@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -145,7 +146,11 @@ TEST(FilmGeometry, NearlyEqualLobesGiveTheLowestMinimum) {
     double best = 1.0;
     const int n = 200000;
     for (int j = 0; j < n; ++j) best = std::min(best, g.thickness(2 * kPi * j / n, k));
-    EXPECT_NEAR(g.min_thickness_point(k).thickness, best, 1e-9 * kC) << st.lobes << " lobes";
+    // The dense sampling's own error is up to ~7e-10 c here; the missed lobes were 1e-5 c off.
+    const ThicknessMinimum m = g.min_thickness_point(k);
+    EXPECT_LE(m.thickness, best + 1e-15) << st.lobes << " lobes";
+    EXPECT_NEAR(m.thickness, best, 1e-8 * kC) << st.lobes << " lobes";
+    EXPECT_NEAR(g.thickness(m.phi, k), m.thickness, 1e-18) << st.lobes << " lobes";
   }
 }
 
@@ -168,6 +173,10 @@ TEST(FilmGeometry, ClosedFilmThrowsWithLocation) {
   const FilmGeometry lobed(lobed_spec(ProfileSurface::kBore));
   k.eccentricity = 0.85 * kC * Eigen::Vector2d(std::cos(0.4 + kPi / 3), std::sin(0.4 + kPi / 3));
   EXPECT_THROW(lobed.check_open(k), FilmClosedError);
+  // A non-finite state is no open film (a NaN thinnest film, refused).
+  k.eccentricity.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(lobed.check_open(k), FilmClosedError);
+  EXPECT_THROW(g.check_open(k), FilmClosedError);
 }
 
 TEST(FilmGeometry, RejectsInvalidSpecs) {

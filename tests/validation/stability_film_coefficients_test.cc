@@ -154,7 +154,7 @@ TEST(AssembledFloatingRingCoefficients, EqualEachFilmsCoefficientsAtTheRingEquil
   }
 }
 
-// A lobed film stays open at |e| = c_nom (here its thinnest film is ~0.2 c_nom): the step
+// A lobed film stays open at |e| = c_nom (here its thinnest film is ~0.11 c_nom): the step
 // follows the thinnest film, not c_nom - |e|, so the coefficients are finite there and
 // continuous across it (the step had gone to 0 and kzz changed sign, an independent check's
 // `whirl bearing` on laval_3lobe.toml near eps 1). Closed-form short film: truncation only.
