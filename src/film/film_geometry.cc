@@ -127,9 +127,14 @@ ThicknessMinimum FilmGeometry::min_thickness_point(const FilmKinematics& k) cons
   const std::complex<double> turn = std::polar(1.0, step), turn_n = std::polar(1.0, n * step);
   std::complex<double> z(1.0, 0.0), zn = std::polar(1.0, -psi);
   int lowest = 0;
+  double lowest_h = std::numeric_limits<double>::infinity();
   for (int i = 0; i < samples; ++i, z *= turn, zn *= turn_n) {
-    h[i] = c_nom_ + ca * zn.real() - ey * z.real() - ez * z.imag();
-    if (h[i] < h[lowest]) lowest = i;
+    const double hi = c_nom_ + ca * zn.real() - ey * z.real() - ez * z.imag();
+    h[i] = hi;
+    if (hi < lowest_h) {
+      lowest_h = hi;
+      lowest = i;
+    }
   }
   // A minimum between samples lies at most step^2 max|h''| / 8 below them.
   const double error = 0.125 * step * step * (ca * n * n + k.eccentricity.norm());
